@@ -11,11 +11,10 @@
 //! | [`local`] | §6.3 | R and H vectors, Phong/Blinn/Romney terms, Eqs. 6.2–6.4 with a breakdown |
 //! | [`radiosity`] | §6.3–6.4 | form factors (closed forms, contour integral, hemicube), Eq. 6.5 solvers, vertex radiosity |
 //! | [`intersect`] | §6.5 | ray–plane, sphere (three methods), triangle (two), quadric, implicit |
-//! | [`radiosity`] | §6.3–6.4 | form factors (closed forms, contour integral, hemicube), Eq. 6.5 solvers, vertex radiosity |
-//! | [`intersect`] | §6.5 | ray–plane, sphere (three methods), triangle (two), quadric, implicit |
 //! | [`shading`] | §6.6 | flat, Gouraud and Phong shading; barycentric and scanline interpolation |
 //! | [`shadow`] | §6.8 | the shadow map's transform and depth test, Crow's shadow volumes |
 //! | [`camera`], [`image`] | — | the pinhole camera and the image buffer shared by the displays |
+//! | [`report`] | — | languages, worked steps and values, the four output formats (below `solver` and `trace`) |
 //! | [`solver`] | — | the 22 exercises solved step by step, answer keys, the formula calculator |
 //! | [`trace`] | §6.4, §6.7–6.8 | a small Whitted ray tracer made of the functions above |
 //! | [`study`] | — | speed against accuracy of the methods (`luz study`) |
@@ -34,6 +33,7 @@
 #![warn(missing_docs)]
 
 pub mod error;
+pub mod report;
 pub mod photometry;
 pub mod optics;
 pub mod light;

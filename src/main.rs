@@ -171,8 +171,8 @@ enum SolveFormat {
 }
 
 impl OutArgs {
-    fn format(&self) -> luz::solver::render::Format {
-        use luz::solver::render::Format;
+    fn format(&self) -> luz::report::render::Format {
+        use luz::report::render::Format;
         match self.format {
             SolveFormat::Text => Format::Text,
             SolveFormat::Markdown => Format::Markdown,
@@ -181,13 +181,13 @@ impl OutArgs {
         }
     }
 
-    fn lang(&self) -> luz::solver::exercise::Lang {
+    fn lang(&self) -> luz::report::Lang {
         lang(self.lang)
     }
 }
 
-fn lang(choice: Option<LangChoice>) -> luz::solver::exercise::Lang {
-    use luz::solver::exercise::Lang;
+fn lang(choice: Option<LangChoice>) -> luz::report::Lang {
+    use luz::report::Lang;
     cli::solver::language(choice.map(|c| match c {
         LangChoice::En => Lang::En,
         LangChoice::Pt => Lang::Pt,

@@ -2,8 +2,8 @@
 //! test fails when a committed page differs from the solver's output; regenerate the pages with
 //! `LUZ_BLESS=1 cargo test --test book_pages`.
 
-use luz::solver::exercise::Lang;
-use luz::solver::render::{Format, render};
+use luz::report::Lang;
+use luz::report::render::{Format, render};
 use luz::solver::{builtin, ids, solve};
 use std::path::PathBuf;
 

@@ -1,8 +1,8 @@
 //! Snapshots of the text of a few solutions (insta): a change in wording or numbers shows up
 //! as a reviewable diff. Update deliberately with `INSTA_UPDATE=always cargo test --test snapshots`.
 
-use luz::solver::exercise::Lang;
-use luz::solver::render::{Format, render};
+use luz::report::Lang;
+use luz::report::render::{Format, render};
 use luz::solver::{builtin, solve};
 
 fn text(id: &str, lang: Lang) -> String {

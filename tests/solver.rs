@@ -4,9 +4,9 @@
 #![allow(clippy::needless_range_loop)]
 
 use approx::assert_abs_diff_eq;
-use luz::solver::exercise::Lang;
-use luz::solver::render::{Format, render};
-use luz::solver::solution::{Solution, Value};
+use luz::report::Lang;
+use luz::report::render::{Format, render};
+use luz::report::{Solution, Value};
 use luz::solver::{answer_key, builtin, calc::calc, ids, solve};
 use std::f64::consts::PI;
 
@@ -31,7 +31,7 @@ fn number(s: &Solution, k: usize) -> f64 {
 
 fn numbers(s: &Solution, k: usize) -> Vec<f64> {
     match &s.answers[k].value {
-        Value::Numbers(v) => v.clone(),
+        Value::Vector(v) => v.clone(),
         v => panic!("answer {k} of {} is {v:?}", s.id),
     }
 }

@@ -2,8 +2,8 @@
 
 use approx::assert_abs_diff_eq;
 use assert_cmd::Command;
-use luz::solver::exercise::Lang;
-use luz::solver::solution::Value;
+use luz::report::Lang;
+use luz::report::Value;
 use luz::trace::RenderOptions;
 use luz::trace::scene::{Scene, SceneSpec};
 use serde_json::json;
@@ -180,7 +180,7 @@ fn explain_matches_the_pixel() {
     let im = render(&s);
     for (x, y) in [(20, 30), (32, 24), (50, 10), (5, 40)] {
         let e = s.explain(x, y, None, Lang::En).unwrap();
-        let Value::Numbers(c) = &e.answers[0].value else {
+        let Value::Vector(c) = &e.answers[0].value else {
             panic!()
         };
         let p = im.pixel(x, y);
@@ -208,7 +208,7 @@ fn the_glass_cube_refracts_like_exercise_6_5() {
         .iter()
         .find(|st| st.text.contains("refracted ray"))
         .expect("a refracted ray");
-    let Value::Numbers(d) = &refr.value else {
+    let Value::Vector(d) = &refr.value else {
         panic!()
     };
     // The pixel centre is half a pixel off the exact 45° ray: allow 1e-3.

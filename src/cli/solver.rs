@@ -1,21 +1,19 @@
 //! `luz list`, `luz solve`, `luz key` and `luz calc`: the solver's commands.
 
 use super::Failure;
-use luz::solver::exercise::{Exercise, Lang};
-use luz::solver::render::{Format, render};
+use luz::report::Lang;
+use luz::solver::exercise::Exercise;
+use luz::report::render::{Format, render};
 use luz::solver::{answer_key, builtin, calc, ids, solve};
 use std::io::IsTerminal;
 
-/// The language: the flag if given, else LC_ALL, LC_MESSAGES, LANG (the first that is set and
-/// names a language), else English.
+/// The language: the flag if given, else the locale variables as POSIX ranks them
+/// ([`Lang::from_locale_vars`]: the first of LC_ALL, LC_MESSAGES, LANG that is set decides).
 pub fn language(flag: Option<Lang>) -> Lang {
-    flag.or_else(|| {
-        ["LC_ALL", "LC_MESSAGES", "LANG"]
-            .iter()
-            .filter_map(|v| std::env::var(v).ok())
-            .find_map(|v| Lang::from_locale(&v))
+    flag.unwrap_or_else(|| {
+        let [a, b, c] = ["LC_ALL", "LC_MESSAGES", "LANG"].map(|v| std::env::var(v).ok());
+        Lang::from_locale_vars([a.as_deref(), b.as_deref(), c.as_deref()])
     })
-    .unwrap_or(Lang::En)
 }
 
 fn bold(format: Format) -> bool {

@@ -1,8 +1,8 @@
 //! `luz trace SCENE`: render a scene, or explain one pixel's ray tree.
 
 use super::{Failure, write_atomically};
-use luz::solver::exercise::Lang;
-use luz::solver::render::{Format, render};
+use luz::report::Lang;
+use luz::report::render::{Format, render};
 use luz::trace::RenderOptions;
 use luz::trace::scene::SceneSpec;
 use std::io::IsTerminal;

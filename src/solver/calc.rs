@@ -3,8 +3,9 @@
 //! Each formula declares its parameters (name, kind, unit, default if it has one). Arguments are
 //! `NAME=VALUE` with the same units and vector syntax as `luz solve --set`.
 
-use super::exercise::{Exercise, Given, GivenValue, Inputs, Kind, Lang, Spec, Texts};
-use super::solution::{Solution, Value, Work, num, vector};
+use super::exercise::{Exercise, Given, GivenValue, Inputs, Kind, Spec};
+use crate::report::{Lang, Texts};
+use crate::report::{Solution, Step, Value, Work, formula};
 use crate::error::{Error, Result, unit};
 use crate::intersect::Ray;
 use crate::intersect::quadric::Quadric;
@@ -377,7 +378,8 @@ const FORMULAS: &[Formula] = &[
 /// The formulas of `luz calc`, with their parameter names and a description in `lang`.
 ///
 /// ```
-/// use luz::solver::{calc::formulas, exercise::Lang};
+/// use luz::report::Lang;
+/// use luz::solver::calc::formulas;
 /// let f = formulas(Lang::En);
 /// assert!(f.iter().any(|(name, _, params)| *name == "snell" && params == &["n1", "n2", "theta"]));
 /// ```
@@ -396,7 +398,9 @@ pub fn formulas(lang: Lang) -> Vec<(&'static str, &'static str, Vec<&'static str
 /// value, a value out of its domain.
 ///
 /// ```
-/// use luz::solver::{calc::calc, exercise::Lang, solution::Value};
+/// use luz::report::Lang;
+/// use luz::report::Value;
+/// use luz::solver::calc::calc;
 /// let s = calc("snell", &["n1=1", "n2=1.5", "theta=30deg"], Lang::En)?;
 /// let Value::Number(t) = s.answers[0].value else { unreachable!() };
 /// assert!((t - 19.4712206).abs() < 1e-6);
@@ -526,8 +530,8 @@ pub fn calc(name: &str, args: &[&str], lang: Lang) -> Result<Solution> {
         .map(|p| {
             let g = ex.given(p.name).expect("set above");
             let v = match &g.value {
-                GivenValue::Number(x) => num(*x),
-                GivenValue::Numbers(v) => vector(v),
+                GivenValue::Number(x) => w.num(*x),
+                GivenValue::Numbers(v) => w.vector(v),
                 GivenValue::Text(t) => t.clone(),
             };
             format!(
@@ -550,40 +554,32 @@ fn snell(i: &Inputs, w: &mut Work) -> Result<()> {
     let (n1, n2, t) = (i.num("n1"), i.num("n2"), i.angle("theta"));
     match optics::snell(t, n1, n2)? {
         Refraction::Transmitted(tt) => {
-            w.step(
-                w.t(
+            w.push(Step::new(w.t(
                     "Snell's law, n₁ sin θᵢ = n₂ sin θₜ:",
                     "Lei de Snell, n₁ sin θᵢ = n₂ sin θₜ:",
-                ),
-                "θₜ = asin(n₁ sin θᵢ / n₂)",
-                r"\theta_t = \arcsin\frac{n_1\sin\theta_i}{n_2}",
-                format!(
+                ))
+.formula(formula::SNELL)
+.with(format!(
                     "asin({} · sin {}° / {})",
-                    num(n1),
-                    num(t.to_degrees()),
-                    num(n2)
-                ),
-                Value::Number(tt.to_degrees()),
-                "°",
-            );
+                    w.num(n1),
+                    w.num(t.to_degrees()),
+                    w.num(n2)
+                ))
+.value(Value::Number(tt.to_degrees()), "°"));
             w.answer("θₜ", Value::Number(tt.to_degrees()), "°");
         }
         Refraction::TotalInternalReflection => {
             let s = w.t("total internal reflection", "reflexão total interna");
-            w.step(
-                w.t("n₁ sin θᵢ / n₂ exceeds 1:", "n₁ sin θᵢ / n₂ excede 1:"),
-                "n₁ sin θᵢ / n₂ > 1",
-                r"\frac{n_1\sin\theta_i}{n_2} > 1",
-                format!(
+            w.push(Step::new(w.t("n₁ sin θᵢ / n₂ exceeds 1:", "n₁ sin θᵢ / n₂ excede 1:"))
+.math("n₁ sin θᵢ / n₂ > 1", r"\frac{n_1\sin\theta_i}{n_2} > 1")
+.with(format!(
                     "{} · sin {}° / {} = {}",
-                    num(n1),
-                    num(t.to_degrees()),
-                    num(n2),
-                    num(n1 * t.sin() / n2)
-                ),
-                Value::Text(s.clone()),
-                "",
-            );
+                    w.num(n1),
+                    w.num(t.to_degrees()),
+                    w.num(n2),
+                    w.num(n1 * t.sin() / n2)
+                ))
+.value(Value::Text(s.clone()), ""));
             w.answer("θₜ", Value::Text(s), "");
         }
     }
@@ -601,41 +597,35 @@ fn fresnel(i: &Inputs, w: &mut Work) -> Result<()> {
     }
     let f = optics::fresnel(n1, n2, t.cos())?;
     match f.cos_theta_t {
-        Some(ct) => w.step(
-            w.t("cos θₜ from Snell's law:", "cos θₜ pela lei de Snell:"),
-            "cos θₜ = √(1 − (n₁/n₂)² sin²θᵢ)",
-            r"\cos\theta_t = \sqrt{1 - (n_1/n_2)^2\sin^2\theta_i}",
-            format!(
+        Some(ct) => w.push(Step::new(w.t("cos θₜ from Snell's law:", "cos θₜ pela lei de Snell:"))
+.math("cos θₜ = √(1 − (n₁/n₂)² sin²θᵢ)", r"\cos\theta_t = \sqrt{1 - (n_1/n_2)^2\sin^2\theta_i}")
+.with(format!(
                 "√(1 − ({}/{})² sin² {}°)",
-                num(n1),
-                num(n2),
-                num(t.to_degrees())
-            ),
-            Value::Number(ct),
-            "",
-        ),
+                w.num(n1),
+                w.num(n2),
+                w.num(t.to_degrees())
+            ))
+.value(Value::Number(ct), "")),
         None => w.note(w.t(
             "Beyond the critical angle: total internal reflection, R = 1.",
             "Além do ângulo crítico: reflexão total interna, R = 1.",
         )),
     }
-    w.step(w.t("Reflectances for s and p polarisation:", "Refletâncias para as polarizações s e p:"), "R_s = ((n₁cos θᵢ − n₂cos θₜ)/(n₁cos θᵢ + n₂cos θₜ))², R_p = ((n₂cos θᵢ − n₁cos θₜ)/(n₂cos θᵢ + n₁cos θₜ))²", r"R_s = \left(\frac{n_1\cos\theta_i - n_2\cos\theta_t}{n_1\cos\theta_i + n_2\cos\theta_t}\right)^2,\ R_p = \left(\frac{n_2\cos\theta_i - n_1\cos\theta_t}{n_2\cos\theta_i + n_1\cos\theta_t}\right)^2", String::new(), Value::Numbers(vec![f.reflectance_s, f.reflectance_p]), "");
-    w.step(
-        w.t(
+    w.push(Step::new(w.t("Reflectances for s and p polarisation:", "Refletâncias para as polarizações s e p:"))
+.math("R_s = ((n₁cos θᵢ − n₂cos θₜ)/(n₁cos θᵢ + n₂cos θₜ))², R_p = ((n₂cos θᵢ − n₁cos θₜ)/(n₂cos θᵢ + n₁cos θₜ))²", r"R_s = \left(\frac{n_1\cos\theta_i - n_2\cos\theta_t}{n_1\cos\theta_i + n_2\cos\theta_t}\right)^2,\ R_p = \left(\frac{n_2\cos\theta_i - n_1\cos\theta_t}{n_2\cos\theta_i + n_1\cos\theta_t}\right)^2")
+.value(Value::Vector(vec![f.reflectance_s, f.reflectance_p]), ""));
+    w.push(Step::new(w.t(
             "Unpolarised reflectance and transmittance:",
             "Refletância e transmitância não polarizadas:",
-        ),
-        "R = (R_s + R_p)/2, T = 1 − R",
-        r"R = \frac{R_s + R_p}{2},\quad T = 1 - R",
-        format!("({} + {})/2", num(f.reflectance_s), num(f.reflectance_p)),
-        Value::Numbers(vec![f.reflectance, f.transmittance]),
-        "",
-    );
+        ))
+.math("R = (R_s + R_p)/2, T = 1 − R", r"R = \frac{R_s + R_p}{2},\quad T = 1 - R")
+.with(format!("({} + {})/2", w.num(f.reflectance_s), w.num(f.reflectance_p)))
+.value(Value::Vector(vec![f.reflectance, f.transmittance]), ""));
     w.answer("R", Value::Number(f.reflectance), "");
     w.answer("T", Value::Number(f.transmittance), "");
     w.answer(
         "R_s, R_p",
-        Value::Numbers(vec![f.reflectance_s, f.reflectance_p]),
+        Value::Vector(vec![f.reflectance_s, f.reflectance_p]),
         "",
     );
     Ok(())
@@ -645,17 +635,13 @@ fn critical(i: &Inputs, w: &mut Work) -> Result<()> {
     let (n1, n2) = (i.num("n1"), i.num("n2"));
     match optics::critical_angle(n1, n2)? {
         Some(c) => {
-            w.step(
-                w.t(
+            w.push(Step::new(w.t(
                     "Total internal reflection begins where sin θₜ = 1:",
                     "A reflexão total interna começa onde sin θₜ = 1:",
-                ),
-                "θc = asin(n₂/n₁)",
-                r"\theta_c = \arcsin\frac{n_2}{n_1}",
-                format!("asin({}/{})", num(n2), num(n1)),
-                Value::Number(c.to_degrees()),
-                "°",
-            );
+                ))
+.math("θc = asin(n₂/n₁)", r"\theta_c = \arcsin\frac{n_2}{n_1}")
+.with(format!("asin({}/{})", w.num(n2), w.num(n1)))
+.value(Value::Number(c.to_degrees()), "°"));
             w.answer("θc", Value::Number(c.to_degrees()), "°");
         }
         None => {
@@ -663,17 +649,13 @@ fn critical(i: &Inputs, w: &mut Work) -> Result<()> {
                 "none: n₁ ≤ n₂, every angle refracts",
                 "nenhum: n₁ ≤ n₂, todo ângulo refrata",
             );
-            w.step(
-                w.t(
+            w.push(Step::new(w.t(
                     "Going into a denser (or equal) medium, n₂/n₁ ≥ 1:",
                     "Indo para um meio mais denso (ou igual), n₂/n₁ ≥ 1:",
-                ),
-                "n₂/n₁ ≥ 1",
-                r"\frac{n_2}{n_1}\ge 1",
-                format!("{}/{}", num(n2), num(n1)),
-                Value::Text(s.clone()),
-                "",
-            );
+                ))
+.math("n₂/n₁ ≥ 1", r"\frac{n_2}{n_1}\ge 1")
+.with(format!("{}/{}", w.num(n2), w.num(n1)))
+.value(Value::Text(s.clone()), ""));
             w.answer("θc", Value::Text(s), "");
         }
     }
@@ -683,17 +665,13 @@ fn critical(i: &Inputs, w: &mut Work) -> Result<()> {
 fn brewster(i: &Inputs, w: &mut Work) -> Result<()> {
     let (n1, n2) = (i.num("n1"), i.num("n2"));
     let b = optics::brewster_angle(n1, n2)?;
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "At Brewster's angle the reflected light is wholly s-polarised (R_p = 0):",
             "No ângulo de Brewster a luz refletida é toda polarizada s (R_p = 0):",
-        ),
-        "θ_B = atan(n₂/n₁)",
-        r"\theta_B = \arctan\frac{n_2}{n_1}",
-        format!("atan({}/{})", num(n2), num(n1)),
-        Value::Number(b.to_degrees()),
-        "°",
-    );
+        ))
+.math("θ_B = atan(n₂/n₁)", r"\theta_B = \arctan\frac{n_2}{n_1}")
+.with(format!("atan({}/{})", w.num(n2), w.num(n1)))
+.value(Value::Number(b.to_degrees()), "°"));
     w.answer("θ_B", Value::Number(b.to_degrees()), "°");
     Ok(())
 }
@@ -701,19 +679,15 @@ fn brewster(i: &Inputs, w: &mut Work) -> Result<()> {
 fn lambert(i: &Inputs, w: &mut Work) -> Result<()> {
     let (intensity, t, r) = (i.num("I"), i.angle("theta"), i.num("r"));
     let e = photometry::lambert_illuminance(intensity, t, r)?;
-    w.step(
-        w.t("Lambert's law:", "Lei de Lambert:"),
-        "E = I cos θ / r²",
-        r"E = \frac{I\cos\theta}{r^2}",
-        format!(
+    w.push(Step::new(w.t("Lambert's law:", "Lei de Lambert:"))
+.math("E = I cos θ / r²", r"E = \frac{I\cos\theta}{r^2}")
+.with(format!(
             "{} · cos {}° / {}²",
-            num(intensity),
-            num(t.to_degrees()),
-            num(r)
-        ),
-        Value::Number(e),
-        "lux",
-    );
+            w.num(intensity),
+            w.num(t.to_degrees()),
+            w.num(r)
+        ))
+.value(Value::Number(e), "lux"));
     w.answer("E", Value::Number(e), "lux");
     Ok(())
 }
@@ -721,17 +695,13 @@ fn lambert(i: &Inputs, w: &mut Work) -> Result<()> {
 fn isotropic_flux(i: &Inputs, w: &mut Work) -> Result<()> {
     let intensity = i.num("I");
     let phi = photometry::isotropic_flux(intensity)?;
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "The flux of an isotropic source through the whole sphere:",
             "O fluxo de uma fonte isotrópica por toda a esfera:",
-        ),
-        "Φ = 4π I",
-        r"\Phi = 4\pi I",
-        format!("4π · {}", num(intensity)),
-        Value::Number(phi),
-        "lm",
-    );
+        ))
+.math("Φ = 4π I", r"\Phi = 4\pi I")
+.with(format!("4π · {}", w.num(intensity)))
+.value(Value::Number(phi), "lm"));
     w.answer("Φ", Value::Number(phi), "lm");
     Ok(())
 }
@@ -747,25 +717,16 @@ fn local_model(i: &Inputs, w: &mut Work, blinn: bool) -> Result<()> {
         local::phong_model(&m, i.num("IA"), &[LightTerm::new(i.num("I"), 1.0, l)], n, v)?
     };
     let c = res.lights[0];
-    w.step(
-        w.t("Unit vectors:", "Vetores unitários:"),
-        "N̂, L̂, V̂",
-        r"\hat N,\ \hat L,\ \hat V",
-        String::new(),
-        Value::Numbers([n.to_array(), l.to_array(), v.to_array()].concat()),
-        "",
-    );
-    w.step(
-        w.t(
+    w.push(Step::new(w.t("Unit vectors:", "Vetores unitários:"))
+.math("N̂, L̂, V̂", r"\hat N,\ \hat L,\ \hat V")
+.value(Value::Vector([n.to_array(), l.to_array(), v.to_array()].concat()), ""));
+    w.push(Step::new(w.t(
             "Diffuse cosine (0 if the light is behind):",
             "Cosseno difuso (0 se a luz está atrás):",
-        ),
-        "N·L",
-        r"N\cdot L",
-        format!("{} · {}", vector(&n.to_array()), vector(&l.to_array())),
-        Value::Number(c.n_dot_l),
-        "",
-    );
+        ))
+.math("N·L", r"N\cdot L")
+.with(format!("{} · {}", w.vector(&n.to_array()), w.vector(&l.to_array())))
+.value(Value::Number(c.n_dot_l), ""));
     let (vector_text, vector_formula, vector_tex, cosine) = if blinn {
         (
             w.t("Halfway vector:", "Vetor bissetor:"),
@@ -781,22 +742,12 @@ fn local_model(i: &Inputs, w: &mut Work, blinn: bool) -> Result<()> {
             ("R·V", r"R\cdot V"),
         )
     };
-    w.step(
-        vector_text,
-        vector_formula,
-        vector_tex,
-        String::new(),
-        Value::Numbers(c.specular_vector.to_array().to_vec()),
-        "",
-    );
-    w.step(
-        w.t("Specular cosine:", "Cosseno especular:"),
-        cosine.0,
-        cosine.1,
-        String::new(),
-        Value::Number(c.specular_cosine),
-        "",
-    );
+    w.push(Step::new(vector_text)
+.math(vector_formula, vector_tex)
+.value(Value::Vector(c.specular_vector.to_array().to_vec()), ""));
+    w.push(Step::new(w.t("Specular cosine:", "Cosseno especular:"))
+.math(cosine.0, cosine.1)
+.value(Value::Number(c.specular_cosine), ""));
     let (f, tex, sym) = if blinn {
         (
             "I = k_a I_A + I (k_d N·L + k_s (N·H)ⁿ)",
@@ -810,28 +761,24 @@ fn local_model(i: &Inputs, w: &mut Work, blinn: bool) -> Result<()> {
             "R·V",
         )
     };
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "The model, term by term (ambient, diffuse, specular):",
             "O modelo, termo a termo (ambiente, difuso, especular):",
-        ),
-        f,
-        tex,
-        format!(
+        ))
+.math(f, tex)
+.with(format!(
             "{} + {} + {} ({} = {})",
-            num(res.ambient),
-            num(c.diffuse),
-            num(c.specular),
+            w.num(res.ambient),
+            w.num(c.diffuse),
+            w.num(c.specular),
             sym,
-            num(c.specular_cosine)
-        ),
-        Value::Number(res.total),
-        "",
-    );
+            w.num(c.specular_cosine)
+        ))
+.value(Value::Number(res.total), ""));
     w.answer("I", Value::Number(res.total), "");
     w.answer(
         &w.t("ambient, diffuse, specular", "ambiente, difuso, especular"),
-        Value::Numbers(vec![res.ambient, c.diffuse, c.specular]),
+        Value::Vector(vec![res.ambient, c.diffuse, c.specular]),
         "",
     );
     Ok(())
@@ -851,31 +798,22 @@ fn plane_hit(i: &Inputs, w: &mut Work) -> Result<()> {
     let (p0, n) = (i.vec3("point"), i.vec3("normal"));
     match intersect_plane(&ray, p0, n, 0.0)? {
         PlaneIntersection::Hit(h) => {
-            w.step(
-                w.t(
+            w.push(Step::new(w.t(
                     "The ray parameter at the plane:",
                     "O parâmetro do raio no plano:",
-                ),
-                "t = n·(P₀ − P_s)/(n·d)",
-                r"t = \frac{\vec n\cdot(P_0 - P_s)}{\vec n\cdot\vec d}",
-                format!(
+                ))
+.math("t = n·(P₀ − P_s)/(n·d)", r"t = \frac{\vec n\cdot(P_0 - P_s)}{\vec n\cdot\vec d}")
+.with(format!(
                     "{} / {}",
-                    num(n.dot(p0 - ray.origin)),
-                    num(n.dot(ray.direction))
-                ),
-                Value::Number(h.t),
-                "",
-            );
-            w.step(
-                w.t("The point:", "O ponto:"),
-                "P = P_s + t d",
-                r"P = P_s + t\,\vec d",
-                String::new(),
-                Value::Numbers(h.point.to_array().to_vec()),
-                "",
-            );
+                    w.num(n.dot(p0 - ray.origin)),
+                    w.num(n.dot(ray.direction))
+                ))
+.value(Value::Number(h.t), ""));
+            w.push(Step::new(w.t("The point:", "O ponto:"))
+.math("P = P_s + t d", r"P = P_s + t\,\vec d")
+.value(Value::Vector(h.point.to_array().to_vec()), ""));
             w.answer("t", Value::Number(h.t), "");
-            w.answer("P", Value::Numbers(h.point.to_array().to_vec()), "");
+            w.answer("P", Value::Vector(h.point.to_array().to_vec()), "");
         }
         other => {
             let s = match other {
@@ -889,14 +827,9 @@ fn plane_hit(i: &Inputs, w: &mut Work) -> Result<()> {
                 ),
                 _ => w.t("the ray lies in the plane", "o raio está contido no plano"),
             };
-            w.step(
-                w.t("n·d and the side of the origin:", "n·d e o lado da origem:"),
-                "n·d",
-                r"\vec n\cdot\vec d",
-                String::new(),
-                Value::Number(n.dot(ray.direction)),
-                "",
-            );
+            w.push(Step::new(w.t("n·d and the side of the origin:", "n·d e o lado da origem:"))
+.math("n·d", r"\vec n\cdot\vec d")
+.value(Value::Number(n.dot(ray.direction)), ""));
             w.answer(&w.t("hit", "interseção"), Value::Text(s), "");
         }
     }
@@ -927,18 +860,13 @@ fn sphere_hit(i: &Inputs, w: &mut Work) -> Result<()> {
     };
     match s.roots(&ray, method) {
         Some(r) => {
-            w.step(
-                w.t("Both roots of the line:", "As duas raízes da reta:"),
-                formula,
-                tex,
-                String::new(),
-                Value::Numbers(vec![r.near, r.far]),
-                "",
-            );
+            w.push(Step::new(w.t("Both roots of the line:", "As duas raízes da reta:"))
+.math(formula, tex)
+.value(Value::Vector(vec![r.near, r.far]), ""));
             match r.nearest_after(0.0) {
                 Some(t) => {
                     w.answer("t", Value::Number(t), "");
-                    w.answer("P", Value::Numbers(ray.at(t).to_array().to_vec()), "");
+                    w.answer("P", Value::Vector(ray.at(t).to_array().to_vec()), "");
                 }
                 None => w.answer(
                     &w.t("hit", "interseção"),
@@ -951,14 +879,9 @@ fn sphere_hit(i: &Inputs, w: &mut Work) -> Result<()> {
             }
         }
         None => {
-            w.step(
-                w.t("No real root:", "Nenhuma raiz real:"),
-                formula,
-                tex,
-                String::new(),
-                Value::Text(w.t("miss", "não intersecta")),
-                "",
-            );
+            w.push(Step::new(w.t("No real root:", "Nenhuma raiz real:"))
+.math(formula, tex)
+.value(Value::Text(w.t("miss", "não intersecta")), ""));
             w.answer(
                 &w.t("hit", "interseção"),
                 Value::Text(w.t(
@@ -988,42 +911,27 @@ fn quadric_hit(i: &Inputs, w: &mut Work) -> Result<()> {
     };
     let m = quadric.matrix();
     let rows: Vec<f64> = (0..4).flat_map(|r| m.row(r).to_array()).collect();
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "The quadric's matrix, row by row:",
             "A matriz da quádrica, linha por linha:",
-        ),
-        "Q",
-        "Q",
-        String::new(),
-        Value::Numbers(rows),
-        "",
-    );
+        ))
+.math("Q", "Q")
+.value(Value::Vector(rows), ""));
     let r = quadric.roots(&ray);
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "Along the ray, (P + tD)ᵀQ(P + tD) = a t² + 2b t + c with P = (P_s, 1), D = (d, 0):",
             "Ao longo do raio, (P + tD)ᵀQ(P + tD) = a t² + 2b t + c com P = (P_s, 1), D = (d, 0):",
-        ),
-        "a = DᵀQD, b = PᵀQD, c = PᵀQP",
-        r"a = D^TQD,\ b = P^TQD,\ c = P^TQP",
-        String::new(),
-        Value::Numbers(r.coefficients.to_vec()),
-        "",
-    );
-    w.step(
-        w.t("Its real roots:", "Suas raízes reais:"),
-        "t = c/q, q/a,  q = −(b + sign(b)√(b² − ac))",
-        r"t = \frac{c}{q},\ \frac{q}{a},\quad q = -\bigl(b + \mathrm{sign}(b)\sqrt{b^2 - ac}\bigr)",
-        String::new(),
-        Value::Numbers(r.roots.clone()),
-        "",
-    );
+        ))
+.math("a = DᵀQD, b = PᵀQD, c = PᵀQP", r"a = D^TQD,\ b = P^TQD,\ c = P^TQP")
+.value(Value::Vector(r.coefficients.to_vec()), ""));
+    w.push(Step::new(w.t("Its real roots:", "Suas raízes reais:"))
+.math("t = c/q, q/a,  q = −(b + sign(b)√(b² − ac))", r"t = \frac{c}{q},\ \frac{q}{a},\quad q = -\bigl(b + \mathrm{sign}(b)\sqrt{b^2 - ac}\bigr)")
+.value(Value::Vector(r.roots.clone()), ""));
     match quadric.intersect(&ray, 0.0, f64::INFINITY, None) {
         Some(h) => {
             w.answer("t", Value::Number(h.t), "");
-            w.answer("P", Value::Numbers(h.point.to_array().to_vec()), "");
-            w.answer("N", Value::Numbers(h.normal.to_array().to_vec()), "");
+            w.answer("P", Value::Vector(h.point.to_array().to_vec()), "");
+            w.answer("N", Value::Vector(h.normal.to_array().to_vec()), "");
         }
         None => w.answer(
             &w.t("hit", "interseção"),
@@ -1044,14 +952,10 @@ fn hemicube_sum(i: &Inputs, w: &mut Work) -> Result<()> {
         });
     }
     let s = crate::radiosity::hemicube::hemicube_sum(n as usize)?;
-    w.step(
-        w.t("Top-face cells ΔA/(π(x² + y² + 1)²) and side cells z ΔA/(π(y² + z² + 1)²), ΔA = (2/N)², summed:", "Células do topo ΔA/(π(x² + y² + 1)²) e laterais z ΔA/(π(y² + z² + 1)²), ΔA = (2/N)², somadas:"),
-        "Σ ΔF",
-        r"\sum\Delta F",
-        format!("N = {}", num(n)),
-        Value::Number(s),
-        "",
-    );
+    w.push(Step::new(w.t("Top-face cells ΔA/(π(x² + y² + 1)²) and side cells z ΔA/(π(y² + z² + 1)²), ΔA = (2/N)², summed:", "Células do topo ΔA/(π(x² + y² + 1)²) e laterais z ΔA/(π(y² + z² + 1)²), ΔA = (2/N)², somadas:"))
+.math("Σ ΔF", r"\sum\Delta F")
+.with(format!("N = {}", w.num(n)))
+.value(Value::Number(s), ""));
     w.answer("Σ ΔF", Value::Number(s), "");
     w.answer("Σ ΔF − 1", Value::Number(s - 1.0), "");
     Ok(())

@@ -20,65 +20,9 @@
 
 use crate::error::{Error, Result};
 use glam::{DVec2, DVec3};
+use crate::report::Texts;
 use serde::{Deserialize, Serialize};
 
-/// The two languages of the statements and the solutions.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Lang {
-    /// English.
-    En,
-    /// Portuguese.
-    Pt,
-}
-
-impl Lang {
-    /// The language a locale string names: `pt…` (e.g. `pt_BR.UTF-8`) is Portuguese, anything
-    /// else English. `None` for an empty, `C` or `POSIX` locale (no preference).
-    ///
-    /// ```
-    /// use luz::solver::exercise::Lang;
-    /// assert_eq!(Lang::from_locale("pt_BR.UTF-8"), Some(Lang::Pt));
-    /// assert_eq!(Lang::from_locale("en_US.UTF-8"), Some(Lang::En));
-    /// assert_eq!(Lang::from_locale("C"), None);
-    /// ```
-    pub fn from_locale(locale: &str) -> Option<Lang> {
-        let l = locale.trim();
-        if l.is_empty() || l == "C" || l == "POSIX" || l.starts_with("C.") {
-            None
-        } else if l.to_ascii_lowercase().starts_with("pt") {
-            Some(Lang::Pt)
-        } else {
-            Some(Lang::En)
-        }
-    }
-}
-
-/// A text in both languages.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Texts {
-    /// English.
-    pub en: String,
-    /// Portuguese.
-    pub pt: String,
-}
-
-impl Texts {
-    /// The text in one language.
-    ///
-    /// ```
-    /// use luz::solver::exercise::{Lang, Texts};
-    /// let t = Texts { en: "flux".into(), pt: "fluxo".into() };
-    /// assert_eq!(t.get(Lang::Pt), "fluxo");
-    /// ```
-    pub fn get(&self, lang: Lang) -> &str {
-        match lang {
-            Lang::En => &self.en,
-            Lang::Pt => &self.pt,
-        }
-    }
-}
 
 /// A given's value.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

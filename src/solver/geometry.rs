@@ -1,7 +1,7 @@
 //! Exercises 6.17–6.21: ray intersections (§6.5) and the order of interpolation (§6.6).
 
 use super::exercise::{Inputs, Kind, Spec, spec};
-use super::solution::{Value, Work, num, numc, vector};
+use crate::report::{Step, Value, Work, formula};
 use crate::error::Result;
 use crate::intersect::Ray;
 use crate::intersect::plane::{PlaneIntersection, intersect_plane};
@@ -11,59 +11,40 @@ use crate::shading::{ScanOrder, barycentric, gouraud, gouraud_scanline};
 use glam::{DVec2, DVec3};
 
 fn v3(v: DVec3) -> Value {
-    Value::Numbers(v.to_array().to_vec())
+    Value::Vector(v.to_array().to_vec())
 }
 
-fn vs(v: DVec3) -> String {
-    vector(&v.to_array())
-}
 
 /// Steps for a ray against a plane through `p0` with normal `n`; the answers.
 fn plane_steps(w: &mut Work, ray: &Ray, p0: DVec3, n: DVec3) -> Result<()> {
     let nd = n.dot(ray.direction);
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "The denominator n·d (zero: the ray is parallel to the plane):",
             "O denominador n·d (zero: o raio é paralelo ao plano):",
-        ),
-        "n·d",
-        r"\vec n\cdot\vec d",
-        format!("{} · {}", vs(n), vs(ray.direction)),
-        Value::Number(nd),
-        "",
-    );
+        ))
+.math("n·d", r"\vec n\cdot\vec d")
+.with(format!("{} · {}", w.vec3(n), w.vec3(ray.direction)))
+.value(Value::Number(nd), ""));
     match intersect_plane(ray, p0, n, 0.0)? {
         PlaneIntersection::Hit(h) => {
-            w.step(
-                w.t(
+            w.push(Step::new(w.t(
                     "The ray parameter at the plane:",
                     "O parâmetro do raio no plano:",
-                ),
-                "t = n·(P₀ − P_s) / (n·d)",
-                r"t = \frac{\vec n\cdot(P_0 - P_s)}{\vec n\cdot\vec d}",
-                format!("{} · {} / {}", vs(n), vs(p0 - ray.origin), numc(nd)),
-                Value::Number(h.t),
-                "",
-            );
-            w.step(
-                w.t(
+                ))
+.formula(formula::PLANE_T)
+.with(format!("{} · {} / {}", w.vec3(n), w.vec3(p0 - ray.origin), w.numc(nd)))
+.value(Value::Number(h.t), ""));
+            w.push(Step::new(w.t(
                     "t > 0, so the ray meets the plane at",
                     "t > 0, então o raio encontra o plano em",
-                ),
-                "P = P_s + t d",
-                r"P = P_s + t\,\vec d",
-                format!("{} + {} · {}", vs(ray.origin), num(h.t), vs(ray.direction)),
-                v3(h.point),
-                "",
-            );
-            w.step(
-                w.t("Check: P is on the plane.", "Verificação: P está no plano."),
-                "(P − P₀)·n",
-                r"(P - P_0)\cdot\vec n",
-                format!("{} · {}", vs(h.point - p0), vs(n)),
-                Value::Number((h.point - p0).dot(n)),
-                "",
-            );
+                ))
+.math("P = P_s + t d", r"P = P_s + t\,\vec d")
+.with(format!("{} + {} · {}", w.vec3(ray.origin), w.num(h.t), w.vec3(ray.direction)))
+.value(v3(h.point), ""));
+            w.push(Step::new(w.t("Check: P is on the plane.", "Verificação: P está no plano."))
+.math("(P − P₀)·n", r"(P - P_0)\cdot\vec n")
+.with(format!("{} · {}", w.vec3(h.point - p0), w.vec3(n)))
+.value(Value::Number((h.point - p0).dot(n)), ""));
             w.answer(
                 &w.t("meets", "intersecta"),
                 Value::Text(w.t("yes", "sim")),
@@ -73,17 +54,13 @@ fn plane_steps(w: &mut Work, ray: &Ray, p0: DVec3, n: DVec3) -> Result<()> {
             w.answer("P", v3(h.point), "");
         }
         PlaneIntersection::Behind { t } => {
-            w.step(
-                w.t(
+            w.push(Step::new(w.t(
                     "The line meets the plane behind the ray's origin (t ≤ 0): the ray does not.",
                     "A reta encontra o plano atrás da origem do raio (t ≤ 0): o raio não.",
-                ),
-                "t = n·(P₀ − P_s) / (n·d)",
-                r"t = \frac{\vec n\cdot(P_0 - P_s)}{\vec n\cdot\vec d}",
-                format!("{} · {} / {}", vs(n), vs(p0 - ray.origin), numc(nd)),
-                Value::Number(t),
-                "",
-            );
+                ))
+.formula(formula::PLANE_T)
+.with(format!("{} · {} / {}", w.vec3(n), w.vec3(p0 - ray.origin), w.numc(nd)))
+.value(Value::Number(t), ""));
             w.answer(
                 &w.t("meets", "intersecta"),
                 Value::Text(w.t(
@@ -126,14 +103,8 @@ pub(crate) const SPECS_6_17: &[Spec] = &[spec("Ps", Kind::Numbers(3)), spec("d",
 
 pub(crate) fn ex_6_17(i: &Inputs, w: &mut Work) -> Result<()> {
     let ray = Ray::new(i.vec3("Ps"), i.vec3("d"))?;
-    w.step(
-        w.t("The xy plane is z = 0: P₀ = (0, 0, 0), n = (0, 0, 1). In general t = n·(P₀ − P_s)/(n·d) becomes", "O plano xy é z = 0: P₀ = (0, 0, 0), n = (0, 0, 1). Em geral t = n·(P₀ − P_s)/(n·d) fica"),
-        "t = −z_s / z_d,  P = (x_s − z_s x_d/z_d, y_s − z_s y_d/z_d, 0)  (z_d ≠ 0)",
-        r"t = -\frac{z_s}{z_d},\quad P = \Bigl(x_s - z_s\frac{x_d}{z_d},\ y_s - z_s\frac{y_d}{z_d},\ 0\Bigr)\quad(z_d\neq 0)",
-        String::new(),
-        Value::None,
-        "",
-    );
+    w.push(Step::new(w.t("The xy plane is z = 0: P₀ = (0, 0, 0), n = (0, 0, 1). In general t = n·(P₀ − P_s)/(n·d) becomes", "O plano xy é z = 0: P₀ = (0, 0, 0), n = (0, 0, 1). Em geral t = n·(P₀ − P_s)/(n·d) fica"))
+.math("t = −z_s / z_d,  P = (x_s − z_s x_d/z_d, y_s − z_s y_d/z_d, 0)  (z_d ≠ 0)", r"t = -\frac{z_s}{z_d},\quad P = \Bigl(x_s - z_s\frac{x_d}{z_d},\ y_s - z_s\frac{y_d}{z_d},\ 0\Bigr)\quad(z_d\neq 0)"));
     w.note(w.t(
         "If z_d = 0 the ray is parallel to the plane: no intersection, or the whole ray if z_s = 0. If t ≤ 0 the plane is behind the ray.",
         "Se z_d = 0 o raio é paralelo ao plano: sem interseção, ou todo o raio se z_s = 0. Se t ≤ 0 o plano está atrás do raio.",
@@ -142,8 +113,8 @@ pub(crate) fn ex_6_17(i: &Inputs, w: &mut Work) -> Result<()> {
         w.assume(format!(
             "{} P_s = {}, d = {} (--set Ps=…, d=…).",
             w.t("worked example:", "exemplo resolvido:"),
-            vs(ray.origin),
-            vs(ray.direction)
+            w.vec3(ray.origin),
+            w.vec3(ray.direction)
         ));
     }
     w.answer(
@@ -168,25 +139,13 @@ pub(crate) fn ex_6_18(i: &Inputs, w: &mut Work) -> Result<()> {
     if [a, b, c].iter().any(|p| p.y != 0.0) {
         w.inconsistency(w.t("the triangle is said to lie on the xz plane, but a vertex has y ≠ 0; its own plane is used.", "diz-se que o triângulo está no plano xz, mas um vértice tem y ≠ 0; usa-se o plano do próprio triângulo."));
     }
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "First the plane y = 0 (P₀ = (0,0,0), n = (0,1,0)):",
             "Primeiro o plano y = 0 (P₀ = (0,0,0), n = (0,1,0)):",
-        ),
-        "t = −y_s / y_d  (y_d ≠ 0),  P = P_s + t d",
-        r"t = -\frac{y_s}{y_d}\ (y_d\neq 0),\quad P = P_s + t\,\vec d",
-        String::new(),
-        Value::None,
-        "",
-    );
-    w.step(
-        w.t("Then P is in the triangle when its barycentric coordinates (in the xz plane) are all ≥ 0:", "Depois P está no triângulo quando suas coordenadas baricêntricas (no plano xz) são todas ≥ 0:"),
-        "P = λ_A A + λ_B B + λ_C C,  λ_A + λ_B + λ_C = 1,  λ ≥ 0",
-        r"P = \lambda_A A + \lambda_B B + \lambda_C C,\quad \textstyle\sum\lambda = 1,\quad \lambda \ge 0",
-        String::new(),
-        Value::None,
-        "",
-    );
+        ))
+.math("t = −y_s / y_d  (y_d ≠ 0),  P = P_s + t d", r"t = -\frac{y_s}{y_d}\ (y_d\neq 0),\quad P = P_s + t\,\vec d"));
+    w.push(Step::new(w.t("Then P is in the triangle when its barycentric coordinates (in the xz plane) are all ≥ 0:", "Depois P está no triângulo quando suas coordenadas baricêntricas (no plano xz) são todas ≥ 0:"))
+.math("P = λ_A A + λ_B B + λ_C C,  λ_A + λ_B + λ_C = 1,  λ ≥ 0", r"P = \lambda_A A + \lambda_B B + \lambda_C C,\quad \textstyle\sum\lambda = 1,\quad \lambda \ge 0"));
     if i.assumed("A") || i.assumed("Ps") {
         w.assume(format!(
             "{} A = {}, B = {}, C = {}, P_s = {}, d = {} (--set A=…, B=…, C=…, Ps=…, d=…).",
@@ -194,11 +153,11 @@ pub(crate) fn ex_6_18(i: &Inputs, w: &mut Work) -> Result<()> {
                 "the statement gives no triangle or ray; worked example:",
                 "o enunciado não dá triângulo nem raio; exemplo resolvido:"
             ),
-            vs(a),
-            vs(b),
-            vs(c),
-            vs(ray.origin),
-            vs(ray.direction)
+            w.vec3(a),
+            w.vec3(b),
+            w.vec3(c),
+            w.vec3(ray.origin),
+            w.vec3(ray.direction)
         ));
     }
     let n = (b - a).cross(c - a);
@@ -215,43 +174,29 @@ pub(crate) fn ex_6_18(i: &Inputs, w: &mut Work) -> Result<()> {
         );
         return Ok(());
     };
-    w.step(
-        w.t("The ray meets the plane at", "O raio encontra o plano em"),
-        "t = n·(A − P_s)/(n·d),  P = P_s + t d",
-        r"t = \frac{\vec n\cdot(A - P_s)}{\vec n\cdot\vec d},\quad P = P_s + t\,\vec d",
-        format!("{} + {} · {}", vs(ray.origin), num(h.t), vs(ray.direction)),
-        v3(h.point),
-        "",
-    );
+    w.push(Step::new(w.t("The ray meets the plane at", "O raio encontra o plano em"))
+.math("t = n·(A − P_s)/(n·d),  P = P_s + t d", r"t = \frac{\vec n\cdot(A - P_s)}{\vec n\cdot\vec d},\quad P = P_s + t\,\vec d")
+.with(format!("{} + {} · {}", w.vec3(ray.origin), w.num(h.t), w.vec3(ray.direction)))
+.value(v3(h.point), ""));
     let l = barycentric(h.point, a, b, c)?;
     let inside = l.min_element() >= 0.0;
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "Barycentric coordinates of P:",
             "Coordenadas baricêntricas de P:",
-        ),
-        "(λ_A, λ_B, λ_C)",
-        r"(\lambda_A, \lambda_B, \lambda_C)",
-        String::new(),
-        v3(l),
-        "",
-    );
+        ))
+.math("(λ_A, λ_B, λ_C)", r"(\lambda_A, \lambda_B, \lambda_C)")
+.value(v3(l), ""));
     let wt = watertight(&ray, a, b, c, 0.0);
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "Cross-check with the watertight ray–triangle test (Woop et al.):",
             "Conferência com o teste raio–triângulo estanque (Woop et al.):",
-        ),
-        "hit?",
-        r"\text{hit?}",
-        String::new(),
-        Value::Text(if wt.is_some() {
+        ))
+.math("hit?", r"\text{hit?}")
+.value(Value::Text(if wt.is_some() {
             w.t("hit", "acerta")
         } else {
             w.t("miss", "erra")
-        }),
-        "",
-    );
+        }), ""));
     if inside {
         w.answer(
             &w.t("meets", "intersecta"),
@@ -292,9 +237,9 @@ pub(crate) fn ex_6_19(i: &Inputs, w: &mut Work) -> Result<()> {
             w.inconsistency(format!(
                 "{} t = n·(P_s − P₀)/(n·d) = {} {} {}. {}",
                 w.t("the chapter's formula", "a fórmula do capítulo"),
-                num(chapter_t),
+                w.num(chapter_t),
                 w.t("gives a point off the plane, (P − P₀)·n =", "dá um ponto fora do plano, (P − P₀)·n ="),
-                num(off),
+                w.num(off),
                 w.t("Its sign is wrong: (P_s + t d − P₀)·n = t n·d + n·(P_s − P₀) (see the errata).", "Seu sinal está errado: (P_s + t d − P₀)·n = t n·d + n·(P_s − P₀) (ver a errata)."),
             ));
         }
@@ -314,23 +259,19 @@ pub(crate) fn ex_6_20(i: &Inputs, w: &mut Work) -> Result<()> {
     let ray = Ray::new(i.vec3("Ps"), i.vec3("d"))?;
     let f = ray.origin - sphere.center();
     let [a, b, c] = sphere.coefficients(&ray);
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "Substitute P(t) into |P − C|² = r²: a quadratic a t² + 2b t + c = 0 with f = P_s − C.",
             "Substitua P(t) em |P − C|² = r²: uma quadrática a t² + 2b t + c = 0 com f = P_s − C.",
-        ),
-        "a = d·d,  b = f·d,  c = f·f − r²",
-        r"a = \vec d\cdot\vec d,\quad b = f\cdot\vec d,\quad c = f\cdot f - r^2",
-        format!("f = {}", vs(f)),
-        Value::Numbers(vec![a, b, c]),
-        "",
-    );
+        ))
+.math("a = d·d,  b = f·d,  c = f·f − r²", r"a = \vec d\cdot\vec d,\quad b = f\cdot\vec d,\quad c = f\cdot f - r^2")
+.with(format!("f = {}", w.vec3(f)))
+.value(Value::Vector(vec![a, b, c]), ""));
     if c < 0.0 {
         w.inconsistency(format!(
             "{} |P_s − C| = {} < r = {}: {}",
             w.t("the ray starts inside the sphere,", "o raio começa dentro da esfera,"),
-            num(f.length()),
-            num(sphere.radius()),
+            w.num(f.length()),
+            w.num(sphere.radius()),
             w.t("the chapter's P = E + (v − d)V (for a unit V and an eye outside) would return the point behind the origin; the hit ahead is the larger root.", "o P = E + (v − d)V do capítulo (para V unitário e olho fora) devolveria o ponto atrás da origem; a interseção à frente é a raiz maior."),
         ));
     }
@@ -341,7 +282,7 @@ pub(crate) fn ex_6_20(i: &Inputs, w: &mut Work) -> Result<()> {
                 "The direction is not unit length,",
                 "A direção não é unitária,"
             ),
-            num(a.sqrt()),
+            w.num(a.sqrt()),
             w.t(
                 "t is in units of |d|, and the chapter's v = EO·V would need d normalised.",
                 "t está em unidades de |d|, e o v = EO·V do capítulo exigiria d normalizada."
@@ -349,17 +290,13 @@ pub(crate) fn ex_6_20(i: &Inputs, w: &mut Work) -> Result<()> {
         ));
     }
     let Some(roots) = sphere.roots(&ray, SphereMethod::Robust) else {
-        w.step(
-            w.t(
+        w.push(Step::new(w.t(
                 "The discriminant is negative: no intersection.",
                 "O discriminante é negativo: sem interseção.",
-            ),
-            "b² − ac < 0",
-            r"b^2 - ac < 0",
-            format!("{}² − {} · {}", num(b), num(a), num(c)),
-            Value::Number(b * b - a * c),
-            "",
-        );
+            ))
+.math("b² − ac < 0", r"b^2 - ac < 0")
+.with(format!("{}² − {} · {}", w.num(b), w.num(a), w.num(c)))
+.value(Value::Number(b * b - a * c), ""));
         w.answer(
             &w.t("meets", "intersecta"),
             Value::Text(w.t("no", "não")),
@@ -367,51 +304,38 @@ pub(crate) fn ex_6_20(i: &Inputs, w: &mut Work) -> Result<()> {
         );
         return Ok(());
     };
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "The roots (computed by the stable pair q = −(b + sign(b)√(b² − ac)), t = c/q, q/a):",
             "As raízes (pelo par estável q = −(b + sign(b)√(b² − ac)), t = c/q, q/a):",
-        ),
-        "t = (−b ∓ √(b² − ac)) / a",
-        r"t = \frac{-b \mp \sqrt{b^2 - ac}}{a}",
-        format!(
+        ))
+.math("t = (−b ∓ √(b² − ac)) / a", r"t = \frac{-b \mp \sqrt{b^2 - ac}}{a}")
+.with(format!(
             "(−{} ∓ √({}² − {} · {})) / {}",
-            numc(b),
-            numc(b),
-            num(a),
-            numc(c),
-            num(a)
-        ),
-        Value::Numbers(vec![roots.near, roots.far]),
-        "",
-    );
+            w.numc(b),
+            w.numc(b),
+            w.num(a),
+            w.numc(c),
+            w.num(a)
+        ))
+.value(Value::Vector(vec![roots.near, roots.far]), ""));
     let (p_near, p_far) = (ray.at(roots.near), ray.at(roots.far));
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "The two points of the line on the sphere:",
             "Os dois pontos da reta sobre a esfera:",
-        ),
-        "P = P_s + t d",
-        r"P = P_s + t\,\vec d",
-        format!("{} + t · {}", vs(ray.origin), vs(ray.direction)),
-        Value::Numbers([p_near.to_array(), p_far.to_array()].concat()),
-        "",
-    );
+        ))
+.math("P = P_s + t d", r"P = P_s + t\,\vec d")
+.with(format!("{} + t · {}", w.vec3(ray.origin), w.vec3(ray.direction)))
+.value(Value::Vector([p_near.to_array(), p_far.to_array()].concat()), ""));
     let check = [
         (p_near - sphere.center()).length(),
         (p_far - sphere.center()).length(),
     ];
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "Check: both are at distance r from the centre.",
             "Verificação: ambos estão à distância r do centro.",
-        ),
-        "|P − C|",
-        r"|P - C|",
-        String::new(),
-        Value::Numbers(check.to_vec()),
-        "",
-    );
+        ))
+.math("|P − C|", r"|P - C|")
+.value(Value::Vector(check.to_vec()), ""));
     match sphere.intersect(&ray, 0.0, SphereMethod::Robust) {
         Some(h) => {
             w.answer(
@@ -455,22 +379,10 @@ pub(crate) fn ex_6_21(i: &Inputs, w: &mut Work) -> Result<()> {
     let p = i.vec2("p");
     let qv = i.nums("quad_values");
     let tv = i.nums("triangle_values");
-    w.step(
-        w.t("Linear interpolation along a segment reproduces any linear function f(x, y) = a + bx + cy exactly; so interpolating along two edges and then along the span, in any order, reproduces it too.", "A interpolação linear ao longo de um segmento reproduz exatamente qualquer função linear f(x, y) = a + bx + cy; logo interpolar ao longo de duas arestas e depois do vão, em qualquer ordem, também a reproduz."),
-        "f(x, y) = a + b x + c y",
-        r"f(x, y) = a + b\,x + c\,y",
-        String::new(),
-        Value::None,
-        "",
-    );
-    w.step(
-        w.t("A triangle's three vertex values determine exactly one such plane (three equations, three unknowns a, b, c; the vertices are not collinear). Every order of successive linear interpolations therefore gives that plane's value: the barycentric one.", "Os três valores dos vértices de um triângulo determinam exatamente um tal plano (três equações, três incógnitas a, b, c; os vértices não são colineares). Toda ordem de interpolações lineares sucessivas dá, portanto, o valor desse plano: o baricêntrico."),
-        "f(P) = λ_A f_A + λ_B f_B + λ_C f_C",
-        r"f(P) = \lambda_A f_A + \lambda_B f_B + \lambda_C f_C",
-        String::new(),
-        Value::None,
-        "",
-    );
+    w.push(Step::new(w.t("Linear interpolation along a segment reproduces any linear function f(x, y) = a + bx + cy exactly; so interpolating along two edges and then along the span, in any order, reproduces it too.", "A interpolação linear ao longo de um segmento reproduz exatamente qualquer função linear f(x, y) = a + bx + cy; logo interpolar ao longo de duas arestas e depois do vão, em qualquer ordem, também a reproduz."))
+.math("f(x, y) = a + b x + c y", r"f(x, y) = a + b\,x + c\,y"));
+    w.push(Step::new(w.t("A triangle's three vertex values determine exactly one such plane (three equations, three unknowns a, b, c; the vertices are not collinear). Every order of successive linear interpolations therefore gives that plane's value: the barycentric one.", "Os três valores dos vértices de um triângulo determinam exatamente um tal plano (três equações, três incógnitas a, b, c; os vértices não são colineares). Toda ordem de interpolações lineares sucessivas dá, portanto, o valor desse plano: o baricêntrico."))
+.math("f(P) = λ_A f_A + λ_B f_B + λ_C f_C", r"f(P) = \lambda_A f_A + \lambda_B f_B + \lambda_C f_C"));
     w.note(w.t(
         "Four arbitrary vertex values do not lie on one plane, so on a quadrilateral the result depends on which edges the scanline crosses: rotating the polygon, or scanning by columns instead of rows, changes it.",
         "Quatro valores arbitrários não estão num plano, então num quadrilátero o resultado depende de quais arestas a linha de varredura cruza: girar o polígono, ou varrer por colunas em vez de linhas, o muda.",
@@ -490,22 +402,17 @@ pub(crate) fn ex_6_21(i: &Inputs, w: &mut Work) -> Result<()> {
     let tri = [quad[0], quad[1], quad[2]];
     let qr = gouraud_scanline(&quad, &qv, p, ScanOrder::Rows)?;
     let qc = gouraud_scanline(&quad, &qv, p, ScanOrder::Columns)?;
-    w.step(
-        format!(
+    w.push(Step::new(format!(
             "{} p = {}: {}",
             w.t("Quadrilateral at", "Quadrilátero em"),
-            vector(&[p.x, p.y]),
+            w.vector(&[p.x, p.y]),
             w.t(
                 "rows first, then columns first.",
                 "linhas primeiro, depois colunas primeiro."
             )
-        ),
-        "I_rows(p), I_columns(p)",
-        r"I_{rows}(p),\ I_{columns}(p)",
-        String::new(),
-        Value::Numbers(vec![qr, qc]),
-        "",
-    );
+        ))
+.math("I_rows(p), I_columns(p)", r"I_{rows}(p),\ I_{columns}(p)")
+.value(Value::Vector(vec![qr, qc]), ""));
     let tr = gouraud_scanline(&tri, &tv, p, ScanOrder::Rows)?;
     let tc = gouraud_scanline(&tri, &tv, p, ScanOrder::Columns)?;
     let l = barycentric(
@@ -515,21 +422,16 @@ pub(crate) fn ex_6_21(i: &Inputs, w: &mut Work) -> Result<()> {
         tri[2].extend(0.0),
     )?;
     let tb = gouraud(l, [tv[0], tv[1], tv[2]]);
-    w.step(
-        format!(
+    w.push(Step::new(format!(
             "{} {}",
             w.t(
                 "Triangle at the same point: rows first, columns first, barycentric",
                 "Triângulo no mesmo ponto: linhas primeiro, colunas primeiro, baricêntrico"
             ),
-            vector(&l.to_array())
-        ),
-        "I_rows(p), I_columns(p), Σ λᵢ Iᵢ",
-        r"I_{rows}(p),\ I_{columns}(p),\ \textstyle\sum\lambda_i I_i",
-        String::new(),
-        Value::Numbers(vec![tr, tc, tb]),
-        "",
-    );
+            w.vector(&l.to_array())
+        ))
+.math("I_rows(p), I_columns(p), Σ λᵢ Iᵢ", r"I_{rows}(p),\ I_{columns}(p),\ \textstyle\sum\lambda_i I_i")
+.value(Value::Vector(vec![tr, tc, tb]), ""));
     w.answer(
         &w.t("reason", "razão"),
         Value::Text(w.t(
@@ -543,7 +445,7 @@ pub(crate) fn ex_6_21(i: &Inputs, w: &mut Work) -> Result<()> {
             "quadrilateral: rows, columns",
             "quadrilátero: linhas, colunas",
         ),
-        Value::Numbers(vec![qr, qc]),
+        Value::Vector(vec![qr, qc]),
         "",
     );
     w.answer(
@@ -551,7 +453,7 @@ pub(crate) fn ex_6_21(i: &Inputs, w: &mut Work) -> Result<()> {
             "triangle: rows, columns, barycentric",
             "triângulo: linhas, colunas, baricêntrico",
         ),
-        Value::Numbers(vec![tr, tc, tb]),
+        Value::Vector(vec![tr, tc, tb]),
         "",
     );
     Ok(())

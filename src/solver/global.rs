@@ -1,7 +1,7 @@
 //! Exercises 6.15 (hemicube form factors) and 6.22 (the shadow map's transform).
 
 use super::exercise::{Inputs, Kind, Spec, spec};
-use super::solution::{Value, Work, num, vector};
+use crate::report::{Step, Value, Work};
 use crate::camera::Camera;
 use crate::error::{Error, Result};
 use crate::radiosity::hemicube::{hemicube_sum, side_cell_delta, top_cell_delta};
@@ -26,31 +26,21 @@ pub(crate) fn ex_6_15(i: &Inputs, w: &mut Work) -> Result<()> {
             expected: "a delta form factor ≥ 0",
         });
     }
-    w.step(
-        w.t("The form factor of a patch is the sum of the delta form factors of the hemicube cells it covers:", "O fator de forma de um retalho é a soma dos fatores de forma das células do semicubo que ele cobre:"),
-        "F_ij = Σ_{cells q covered by A_j} ΔF_q",
-        r"F_{ij} = \sum_{q\,\in\,A_j}\Delta F_q",
-        String::new(),
-        Value::None,
-        "",
-    );
+    w.push(Step::new(w.t("The form factor of a patch is the sum of the delta form factors of the hemicube cells it covers:", "O fator de forma de um retalho é a soma dos fatores de forma das células do semicubo que ele cobre:"))
+.math("F_ij = Σ_{cells q covered by A_j} ΔF_q", r"F_{ij} = \sum_{q\,\in\,A_j}\Delta F_q"));
     if i.assumed("cells") {
         w.assume(format!(
             "{} {} {}",
             w.t("the statement does not say how many cells A_j covers (its figure is not reproduced);", "o enunciado não diz quantas células A_j cobre (a figura não está reproduzida);"),
-            num(cells),
+            w.num(cells),
             w.t("cells are assumed (--set cells=…).", "células são supostas (--set cells=…)."),
         ));
     }
     let f = df * cells;
-    w.step(
-        w.t("With a constant ΔF:", "Com ΔF constante:"),
-        "F_ij = k ΔF",
-        r"F_{ij} = k\,\Delta F",
-        format!("{} · {}", num(cells), num(df)),
-        Value::Number(f),
-        "",
-    );
+    w.push(Step::new(w.t("With a constant ΔF:", "Com ΔF constante:"))
+.math("F_ij = k ΔF", r"F_{ij} = k\,\Delta F")
+.with(format!("{} · {}", w.num(cells), w.num(df)))
+.value(Value::Number(f), ""));
     if f > 1.0 {
         w.inconsistency(w.t("a form factor above 1 is impossible: fewer cells, or a smaller ΔF, are needed.", "um fator de forma acima de 1 é impossível: são necessárias menos células, ou um ΔF menor."));
     }
@@ -75,8 +65,8 @@ pub(crate) fn ex_6_15(i: &Inputs, w: &mut Work) -> Result<()> {
         let need = w.t("would need 1/ΔF =", "constante exigiria 1/ΔF =");
         w.inconsistency(format!(
             "{lead} ΔF = {} {need} {} {}",
-            num(df),
-            num(total),
+            w.num(df),
+            w.num(total),
             w.t(en, pt)
         ));
     }
@@ -87,25 +77,16 @@ pub(crate) fn ex_6_15(i: &Inputs, w: &mut Work) -> Result<()> {
         top_cell_delta(1.0 - h / 2.0, 1.0 - h / 2.0, h * h),
         side_cell_delta(h / 2.0, h / 2.0, h * h),
     );
-    w.step(
-        format!("{} N = {}:", w.t("The real deltas of a hemicube of resolution", "Os fatores reais de um semicubo de resolução"), n),
-        "ΔF_top = ΔA/(π(x² + y² + 1)²), ΔF_side = z ΔA/(π(y² + z² + 1)²)",
-        r"\Delta F_{top} = \frac{\Delta A}{\pi(x^2+y^2+1)^2},\quad \Delta F_{side} = \frac{z\,\Delta A}{\pi(y^2+z^2+1)^2}",
-        w.t("top centre, top corner, side bottom cell", "centro do topo, canto do topo, célula inferior lateral"),
-        Value::Numbers(vec![centre, corner, side]),
-        "",
-    );
-    w.step(
-        w.t(
+    w.push(Step::new(format!("{} N = {}:", w.t("The real deltas of a hemicube of resolution", "Os fatores reais de um semicubo de resolução"), n))
+.math("ΔF_top = ΔA/(π(x² + y² + 1)²), ΔF_side = z ΔA/(π(y² + z² + 1)²)", r"\Delta F_{top} = \frac{\Delta A}{\pi(x^2+y^2+1)^2},\quad \Delta F_{side} = \frac{z\,\Delta A}{\pi(y^2+z^2+1)^2}")
+.with(w.t("top centre, top corner, side bottom cell", "centro do topo, canto do topo, célula inferior lateral"))
+.value(Value::Vector(vec![centre, corner, side]), ""));
+    w.push(Step::new(w.t(
             "Their sum over the whole hemicube (it tends to 1 as N grows):",
             "Sua soma sobre o semicubo inteiro (tende a 1 quando N cresce):",
-        ),
-        "Σ ΔF",
-        r"\sum\Delta F",
-        String::new(),
-        Value::Number(hemicube_sum(n)?),
-        "",
-    );
+        ))
+.math("Σ ΔF", r"\sum\Delta F")
+.value(Value::Number(hemicube_sum(n)?), ""));
     w.answer("F_ij", Value::Number(f), "");
     Ok(())
 }
@@ -165,108 +146,77 @@ pub(crate) fn ex_6_22(i: &Inputs, w: &mut Work) -> Result<()> {
             expected: "0 < near < far",
         });
     }
-    w.step(
-        w.t("A pixel p_I with its depth z_I is taken back to the world by the inverses of the eye's viewport W_E, projection P_E and view V_E, then into the light's image by V_L, P_L and W_L:", "Um pixel p_I com sua profundidade z_I é levado de volta ao mundo pelas inversas da viewport W_E, projeção P_E e visão V_E do observador, e depois à imagem da fonte por V_L, P_L e W_L:"),
-        "M = W_L P_L V_L V_E⁻¹ P_E⁻¹ W_E⁻¹",
-        r"M = W_L\,P_L\,V_L\,V_E^{-1}\,P_E^{-1}\,W_E^{-1}",
-        String::new(),
-        Value::None,
-        "",
-    );
-    w.step(
-        w.t("In homogeneous coordinates, followed by the division by w:", "Em coordenadas homogêneas, seguida da divisão por w:"),
-        "(x_M w, y_M w, z_M w, w)ᵀ = M (x_I, y_I, z_I, 1)ᵀ",
-        r"\begin{pmatrix}x_M w\\ y_M w\\ z_M w\\ w\end{pmatrix} = M\begin{pmatrix}x_I\\ y_I\\ z_I\\ 1\end{pmatrix}",
-        String::new(),
-        Value::None,
-        "",
-    );
+    w.push(Step::new(w.t("A pixel p_I with its depth z_I is taken back to the world by the inverses of the eye's viewport W_E, projection P_E and view V_E, then into the light's image by V_L, P_L and W_L:", "Um pixel p_I com sua profundidade z_I é levado de volta ao mundo pelas inversas da viewport W_E, projeção P_E e visão V_E do observador, e depois à imagem da fonte por V_L, P_L e W_L:"))
+.math("M = W_L P_L V_L V_E⁻¹ P_E⁻¹ W_E⁻¹", r"M = W_L\,P_L\,V_L\,V_E^{-1}\,P_E^{-1}\,W_E^{-1}"));
+    w.push(Step::new(w.t("In homogeneous coordinates, followed by the division by w:", "Em coordenadas homogêneas, seguida da divisão por w:"))
+.math("(x_M w, y_M w, z_M w, w)ᵀ = M (x_I, y_I, z_I, 1)ᵀ", r"\begin{pmatrix}x_M w\\ y_M w\\ z_M w\\ w\end{pmatrix} = M\begin{pmatrix}x_I\\ y_I\\ z_I\\ 1\end{pmatrix}"));
     if i.assumed("eye") {
         w.assume(format!(
             "{} {}, {}° {} {} × {}; {} {}, {}° {} {} × {}; near = {}, far = {} (--set eye=…, light=…, …).",
             w.t("the statement gives no cameras; for a worked pixel: the eye at", "o enunciado não dá câmeras; para um pixel de exemplo: o observador em"),
-            vector(&eye.position.to_array()),
-            num(eye.vfov),
+            w.vector(&eye.position.to_array()),
+            w.num(eye.vfov),
             w.t("field of view,", "de campo de visão,"),
             ew,
             eh,
             w.t("the light at", "a fonte em"),
-            vector(&light.position.to_array()),
-            num(light.vfov),
+            w.vector(&light.position.to_array()),
+            w.num(light.vfov),
             w.t("field of view, map", "de campo de visão, mapa"),
             mw,
             mh,
-            num(near),
-            num(far),
+            w.num(near),
+            w.num(far),
         ));
     }
     let m = image_to_shadow_map(&eye, &light, near, far);
     let rows: Vec<f64> = (0..4).flat_map(|r| m.row(r).to_array()).collect();
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "The composite matrix, row by row:",
             "A matriz composta, linha por linha:",
-        ),
-        "M",
-        "M",
-        String::new(),
-        Value::Numbers(rows.clone()),
-        "",
-    );
+        ))
+.math("M", "M")
+.value(Value::Vector(rows.clone()), ""));
     // The worked pixel: where the eye sees the given point.
     let world = i.vec3("point");
     let to_eye = eye.viewport() * eye.projection(near, far) * eye.view();
     let pi = to_eye.project_point3(world);
-    w.step(
-        format!(
+    w.push(Step::new(format!(
             "{} {} {}",
             w.t(
                 "The eye sees the floor point",
                 "O observador vê o ponto do piso"
             ),
-            vector(&world.to_array()),
+            w.vector(&world.to_array()),
             w.t(
                 "at the pixel (with its depth):",
                 "no pixel (com sua profundidade):"
             )
-        ),
-        "p_I = (x_I, y_I, z_I)",
-        r"p_I = (x_I, y_I, z_I)",
-        String::new(),
-        Value::Numbers(pi.to_array().to_vec()),
-        "",
-    );
+        ))
+.math("p_I = (x_I, y_I, z_I)", r"p_I = (x_I, y_I, z_I)")
+.value(Value::Vector(pi.to_array().to_vec()), ""));
     let pm = to_shadow_map(&m, pi.x, pi.y, pi.z).ok_or(Error::Degenerate {
         what: "the worked point is behind the light",
     })?;
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "Applying M and dividing by w gives the texel and the depth the light sees there:",
             "Aplicar M e dividir por w dá o texel e a profundidade que a fonte vê ali:",
-        ),
-        "p_M = M p_I / w",
-        r"p_M = \frac{M\,p_I}{w}",
-        format!("M · {}", vector(&pi.to_array())),
-        Value::Numbers(pm.to_array().to_vec()),
-        "",
-    );
+        ))
+.math("p_M = M p_I / w", r"p_M = \frac{M\,p_I}{w}")
+.with(format!("M · {}", w.vector(&pi.to_array())))
+.value(Value::Vector(pm.to_array().to_vec()), ""));
     let direct =
         (light.viewport() * light.projection(near, far) * light.view()).project_point3(world);
-    w.step(
-        w.t("Check: projecting the world point directly into the light's image gives the same texel.", "Verificação: projetar o ponto diretamente na imagem da fonte dá o mesmo texel."),
-        "W_L P_L V_L X",
-        r"W_L\,P_L\,V_L\,X",
-        String::new(),
-        Value::Numbers(direct.to_array().to_vec()),
-        "",
-    );
+    w.push(Step::new(w.t("Check: projecting the world point directly into the light's image gives the same texel.", "Verificação: projetar o ponto diretamente na imagem da fonte dá o mesmo texel."))
+.math("W_L P_L V_L X", r"W_L\,P_L\,V_L\,X")
+.value(Value::Vector(direct.to_array().to_vec()), ""));
     w.answer(
         &w.t("relation", "relação"),
         Value::Text("p_M = W_L P_L V_L V_E⁻¹ P_E⁻¹ W_E⁻¹ p_I (÷ w)".into()),
         "",
     );
-    w.answer("M", Value::Numbers(rows), "");
-    w.answer("p_I", Value::Numbers(pi.to_array().to_vec()), "");
-    w.answer("p_M", Value::Numbers(pm.to_array().to_vec()), "");
+    w.answer("M", Value::Vector(rows), "");
+    w.answer("p_I", Value::Vector(pi.to_array().to_vec()), "");
+    w.answer("p_M", Value::Vector(pm.to_array().to_vec()), "");
     Ok(())
 }

@@ -1,7 +1,7 @@
 //! Exercises 6.1–6.9 and 6.16: photometry, Snell's law and Fresnel (§6.1, §6.4).
 
 use super::exercise::{Inputs, Kind, Spec, spec};
-use super::solution::{Value, Work, num, vector};
+use crate::report::{Step, Value, Work, formula};
 use crate::error::Result;
 use crate::optics::{self, Refraction};
 use crate::photometry;
@@ -15,29 +15,21 @@ pub(crate) fn ex_6_1(i: &Inputs, w: &mut Work) -> Result<()> {
         "\"totalling I = 100 candelas\" is read as an intensity of 100 cd in every direction (an intensity is per solid angle; it does not total). Change it with --set I=…",
         "\"totalizando I = 100 candelas\" é lido como intensidade de 100 cd em cada direção (intensidade é por ângulo sólido; não se totaliza). Mude com --set I=…",
     ));
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "An isotropic source sends its flux through the whole sphere of directions.",
             "Uma fonte isotrópica envia seu fluxo por toda a esfera de direções.",
-        ),
-        "ω = 4π",
-        r"\omega = 4\pi",
-        "4 · 3.14159".into(),
-        Value::Number(photometry::SPHERE_SOLID_ANGLE),
-        "sr",
-    );
+        ))
+.math("ω = 4π", r"\omega = 4\pi")
+.with("4 · 3.14159")
+.value(Value::Number(photometry::SPHERE_SOLID_ANGLE), "sr"));
     let phi = photometry::isotropic_flux(intensity)?;
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "Flux is intensity times solid angle.",
             "O fluxo é a intensidade vezes o ângulo sólido.",
-        ),
-        "Φ = I ω = 4π I",
-        r"\Phi = I\,\omega = 4\pi I",
-        format!("4π · {}", num(intensity)),
-        Value::Number(phi),
-        "lm",
-    );
+        ))
+.formula(formula::ISOTROPIC_FLUX)
+.with(format!("4π · {}", w.num(intensity)))
+.value(Value::Number(phi), "lm"));
     w.answer("Φ", Value::Number(phi), "lm");
     Ok(())
 }
@@ -47,14 +39,10 @@ pub(crate) const SPECS_6_2: &[Spec] = &[spec("Phi", Kind::Number)];
 pub(crate) fn ex_6_2(i: &Inputs, w: &mut Work) -> Result<()> {
     let phi = i.num("Phi");
     let intensity = photometry::isotropic_intensity(phi)?;
-    w.step(
-        w.t("The flux leaves evenly through the whole sphere, ω = 4π sr, so the intensity is the flux over 4π.", "O fluxo sai igualmente por toda a esfera, ω = 4π sr, logo a intensidade é o fluxo sobre 4π."),
-        "I = Φ / ω = Φ / (4π)",
-        r"I = \frac{\Phi}{\omega} = \frac{\Phi}{4\pi}",
-        format!("{} / (4π)", num(phi)),
-        Value::Number(intensity),
-        "cd",
-    );
+    w.push(Step::new(w.t("The flux leaves evenly through the whole sphere, ω = 4π sr, so the intensity is the flux over 4π.", "O fluxo sai igualmente por toda a esfera, ω = 4π sr, logo a intensidade é o fluxo sobre 4π."))
+.math("I = Φ / ω = Φ / (4π)", r"I = \frac{\Phi}{\omega} = \frac{\Phi}{4\pi}")
+.with(format!("{} / (4π)", w.num(phi)))
+.value(Value::Number(intensity), "cd"));
     w.note(w.t(
         "628 lm is 200π lm to three digits, so the intended answer is 50 cd; 49.97 cd is the exact quotient.",
         "628 lm é 200π lm com três dígitos, logo a resposta pretendida é 50 cd; 49,97 cd é o quociente exato.",
@@ -67,14 +55,10 @@ pub(crate) const SPECS_6_3: &[Spec] = &[spec("theta", Kind::Angle)];
 
 pub(crate) fn ex_6_3(i: &Inputs, w: &mut Work) -> Result<()> {
     let theta = i.angle("theta");
-    w.step(
-        w.t("The solid angle of a cone of half-angle θ is the area it cuts on the unit sphere.", "O ângulo sólido de um cone de semiângulo θ é a área que ele recorta na esfera unitária."),
-        "ω = ∫₀^{2π} ∫₀^θ sin t dt dφ = 2π(1 − cos θ)",
-        r"\omega = \int_0^{2\pi}\!\!\int_0^{\theta}\sin t\,dt\,d\varphi = 2\pi(1-\cos\theta)",
-        format!("2π(1 − cos {}°)", num(theta.to_degrees())),
-        Value::Number(photometry::cone_solid_angle(theta)?),
-        "sr",
-    );
+    w.push(Step::new(w.t("The solid angle of a cone of half-angle θ is the area it cuts on the unit sphere.", "O ângulo sólido de um cone de semiângulo θ é a área que ele recorta na esfera unitária."))
+.math("ω = ∫₀^{2π} ∫₀^θ sin t dt dφ = 2π(1 − cos θ)", r"\omega = \int_0^{2\pi}\!\!\int_0^{\theta}\sin t\,dt\,d\varphi = 2\pi(1-\cos\theta)")
+.with(format!("2π(1 − cos {}°)", w.num(theta.to_degrees())))
+.value(Value::Number(photometry::cone_solid_angle(theta)?), "sr"));
     let omega = photometry::cone_solid_angle(theta)?;
     w.note(w.t(
         "A hemisphere is the cone of half-angle 90°: ω = 2π sr, half of the sphere's 4π sr.",
@@ -89,26 +73,18 @@ pub(crate) const SPECS_6_4: &[Spec] = &[spec("n", Kind::Number), spec("c", Kind:
 pub(crate) fn ex_6_4(i: &Inputs, w: &mut Work) -> Result<()> {
     let (n, c) = (i.num("n"), i.num("c"));
     let v = photometry::speed_in_medium(n, c)?;
-    w.step(
-        w.t("The absolute refractive index is the speed of light in vacuum over its speed in the medium, n = c/v.", "O índice de refração absoluto é a velocidade da luz no vácuo sobre a velocidade no meio, n = c/v."),
-        "v = c / n",
-        r"v = \frac{c}{n}",
-        format!("{} / {}", num(c), num(n)),
-        Value::Number(v),
-        "m/s",
-    );
+    w.push(Step::new(w.t("The absolute refractive index is the speed of light in vacuum over its speed in the medium, n = c/v.", "O índice de refração absoluto é a velocidade da luz no vácuo sobre a velocidade no meio, n = c/v."))
+.math("v = c / n", r"v = \frac{c}{n}")
+.with(format!("{} / {}", w.num(c), w.num(n)))
+.value(Value::Number(v), "m/s"));
     let exact = photometry::speed_in_medium(n, photometry::SPEED_OF_LIGHT)?;
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "With the exact c = 299 792 458 m/s instead of the chapter's 3.0 × 10⁸ m/s:",
             "Com o c exato = 299 792 458 m/s em vez dos 3,0 × 10⁸ m/s do capítulo:",
-        ),
-        "v = 299 792 458 / n",
-        r"v = \frac{299\,792\,458}{n}",
-        format!("299792458 / {}", num(n)),
-        Value::Number(exact),
-        "m/s",
-    );
+        ))
+.math("v = 299 792 458 / n", r"v = \frac{299\,792\,458}{n}")
+.with(format!("299792458 / {}", w.num(n)))
+.value(Value::Number(exact), "m/s"));
     w.answer("v", Value::Number(v), "m/s");
     Ok(())
 }
@@ -131,46 +107,38 @@ fn cube_emergence(w: &mut Work, theta: f64, n_glass: f64, n_out: f64, exit: &str
                 "total internal reflection at the top face (the ray does not enter)",
                 "reflexão total interna na face superior (o raio não entra)",
             );
-            w.step(
-                w.t(
+            w.push(Step::new(w.t(
                     "Snell at the top face: n_out sin θ / n_glass exceeds 1.",
                     "Snell na face superior: n_out sin θ / n_glass excede 1.",
-                ),
-                "n_out sin θ / n_glass > 1",
-                r"\frac{n_{out}\sin\theta}{n_{glass}} > 1",
-                format!(
+                ))
+.math("n_out sin θ / n_glass > 1", r"\frac{n_{out}\sin\theta}{n_{glass}} > 1")
+.with(format!(
                     "{} · sin {}° / {} = {}",
-                    num(n_out),
-                    num(theta.to_degrees()),
-                    num(n_glass),
-                    num(n_out * theta.sin() / n_glass)
-                ),
-                Value::Text(tir.clone()),
-                "",
-            );
+                    w.num(n_out),
+                    w.num(theta.to_degrees()),
+                    w.num(n_glass),
+                    w.num(n_out * theta.sin() / n_glass)
+                ))
+.value(Value::Text(tir.clone()), ""));
             return Ok(Value::Text(tir));
         }
     };
-    w.step(
-        format!(
+    w.push(Step::new(format!(
             "{} n = {}:",
             w.t(
                 "Snell at the top face, from the surrounding medium",
                 "Snell na face superior, a partir do meio envolvente"
             ),
-            num(n_out)
-        ),
-        "θₜ = asin(n_out sin θ / n_glass)",
-        r"\theta_t = \arcsin\frac{n_{out}\sin\theta}{n_{glass}}",
-        format!(
+            w.num(n_out)
+        ))
+.math("θₜ = asin(n_out sin θ / n_glass)", r"\theta_t = \arcsin\frac{n_{out}\sin\theta}{n_{glass}}")
+.with(format!(
             "asin({} · sin {}° / {})",
-            num(n_out),
-            num(theta.to_degrees()),
-            num(n_glass)
-        ),
-        Value::Number(inside.to_degrees()),
-        "°",
-    );
+            w.num(n_out),
+            w.num(theta.to_degrees()),
+            w.num(n_glass)
+        ))
+.value(Value::Number(inside.to_degrees()), "°"));
     let at_exit = if exit == "bottom" {
         inside
     } else {
@@ -195,45 +163,32 @@ fn cube_emergence(w: &mut Work, theta: f64, n_glass: f64, n_out: f64, exit: &str
             r"\theta_{exit} = 90^\circ - \theta_t",
         )
     };
-    w.step(
-        text,
-        formula,
-        latex,
-        String::new(),
-        Value::Number(at_exit.to_degrees()),
-        "°",
-    );
+    w.push(Step::new(text)
+.math(formula, latex)
+.value(Value::Number(at_exit.to_degrees()), "°"));
     if let Some(c) = optics::critical_angle(n_glass, n_out)? {
-        w.step(
-            w.t(
+        w.push(Step::new(w.t(
                 "The critical angle for leaving the glass:",
                 "O ângulo crítico para sair do vidro:",
-            ),
-            "θc = asin(n_out / n_glass)",
-            r"\theta_c = \arcsin\frac{n_{out}}{n_{glass}}",
-            format!("asin({} / {})", num(n_out), num(n_glass)),
-            Value::Number(c.to_degrees()),
-            "°",
-        );
+            ))
+.math("θc = asin(n_out / n_glass)", r"\theta_c = \arcsin\frac{n_{out}}{n_{glass}}")
+.with(format!("asin({} / {})", w.num(n_out), w.num(n_glass)))
+.value(Value::Number(c.to_degrees()), "°"));
     }
     Ok(match optics::snell(at_exit, n_glass, n_out)? {
         Refraction::Transmitted(e) => {
-            w.step(
-                w.t(
+            w.push(Step::new(w.t(
                     "Snell at the exit face, from the glass out:",
                     "Snell na face de saída, do vidro para fora:",
-                ),
-                "θ_e = asin(n_glass sin θ_exit / n_out)",
-                r"\theta_e = \arcsin\frac{n_{glass}\sin\theta_{exit}}{n_{out}}",
-                format!(
+                ))
+.math("θ_e = asin(n_glass sin θ_exit / n_out)", r"\theta_e = \arcsin\frac{n_{glass}\sin\theta_{exit}}{n_{out}}")
+.with(format!(
                     "asin({} · sin {}° / {})",
-                    num(n_glass),
-                    num(at_exit.to_degrees()),
-                    num(n_out)
-                ),
-                Value::Number(e.to_degrees()),
-                "°",
-            );
+                    w.num(n_glass),
+                    w.num(at_exit.to_degrees()),
+                    w.num(n_out)
+                ))
+.value(Value::Number(e.to_degrees()), "°"));
             Value::Number(e.to_degrees())
         }
         Refraction::TotalInternalReflection => {
@@ -241,23 +196,19 @@ fn cube_emergence(w: &mut Work, theta: f64, n_glass: f64, n_out: f64, exit: &str
                 "total internal reflection (no emergence)",
                 "reflexão total interna (não emerge)",
             );
-            w.step(
-                w.t(
+            w.push(Step::new(w.t(
                     "n_glass sin θ_exit / n_out exceeds 1: the ray does not leave by this face.",
                     "n_glass sin θ_exit / n_out excede 1: o raio não sai por esta face.",
-                ),
-                "n_glass sin θ_exit / n_out > 1",
-                r"\frac{n_{glass}\sin\theta_{exit}}{n_{out}} > 1",
-                format!(
+                ))
+.math("n_glass sin θ_exit / n_out > 1", r"\frac{n_{glass}\sin\theta_{exit}}{n_{out}} > 1")
+.with(format!(
                     "{} · sin {}° / {} = {}",
-                    num(n_glass),
-                    num(at_exit.to_degrees()),
-                    num(n_out),
-                    num(n_glass * at_exit.sin() / n_out)
-                ),
-                Value::Text(tir.clone()),
-                "",
-            );
+                    w.num(n_glass),
+                    w.num(at_exit.to_degrees()),
+                    w.num(n_out),
+                    w.num(n_glass * at_exit.sin() / n_out)
+                ))
+.value(Value::Text(tir.clone()), ""));
             Value::Text(tir)
         }
     })
@@ -280,9 +231,9 @@ pub(crate) fn ex_6_5(i: &Inputs, w: &mut Work) -> Result<()> {
             "Por faces paralelas o raio sai com o ângulo com que entrou, qualquer que seja o vidro: n_out sin θ = n_glass sin θₜ = n_out sin θ_e.",
         ));
     }
-    w.answer(&format!("θ_e (n = {})", num(i.num("n_air"))), air, "°");
+    w.answer(&format!("θ_e (n = {})", w.num(i.num("n_air"))), air, "°");
     w.answer(
-        &format!("θ_e (n = {})", num(i.num("n_medium"))),
+        &format!("θ_e (n = {})", w.num(i.num("n_medium"))),
         medium,
         "°",
     );
@@ -305,23 +256,19 @@ pub(crate) fn ex_6_6(i: &Inputs, w: &mut Work) -> Result<()> {
         });
     }
     let theta_i = s.asin();
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "Snell's law, n₁ sin θᵢ = n₂ sin θₜ, solved for the ratio of the indices:",
             "A lei de Snell, n₁ sin θᵢ = n₂ sin θₜ, resolvida para a razão dos índices:",
-        ),
-        "n₂₁ = n₂ / n₁ = sin θᵢ / sin θₜ",
-        r"n_{21} = \frac{n_2}{n_1} = \frac{\sin\theta_i}{\sin\theta_t}",
-        format!(
+        ))
+.math("n₂₁ = n₂ / n₁ = sin θᵢ / sin θₜ", r"n_{21} = \frac{n_2}{n_1} = \frac{\sin\theta_i}{\sin\theta_t}")
+.with(format!(
             "{} / sin {}° = {} / {}",
-            num(s),
-            num(tt.to_degrees()),
-            num(s),
-            num(tt.sin())
-        ),
-        Value::Number(optics::relative_index(theta_i, tt)?),
-        "",
-    );
+            w.num(s),
+            w.num(tt.to_degrees()),
+            w.num(s),
+            w.num(tt.sin())
+        ))
+.value(Value::Number(optics::relative_index(theta_i, tt)?), ""));
     let n21 = optics::relative_index(theta_i, tt)?;
     w.answer("n₂₁", Value::Number(n21), "");
     Ok(())
@@ -342,38 +289,26 @@ pub(crate) fn ex_6_7(i: &Inputs, w: &mut Work) -> Result<()> {
         ));
     }
     let r0 = optics::fresnel_reflectance(1.0, n, 1.0)?;
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "The polished surface reflects once, at normal incidence (Fresnel):",
             "A superfície polida reflete uma vez, em incidência normal (Fresnel):",
-        ),
-        "R = ((n − 1)/(n + 1))²",
-        r"R = \left(\frac{n-1}{n+1}\right)^2",
-        format!("(({} − 1)/({} + 1))²", num(n), num(n)),
-        Value::Number(r0),
-        "",
-    );
+        ))
+.math("R = ((n − 1)/(n + 1))²", r"R = \left(\frac{n-1}{n+1}\right)^2")
+.with(format!("(({} − 1)/({} + 1))²", w.num(n), w.num(n)))
+.value(Value::Number(r0), ""));
     let r45 = optics::fresnel_reflectance(1.0, n, (PI / 4.0).cos())?;
     let rough = r45 * r45;
-    w.step(
-        w.t("In a 90° groove the ray meets one wall at 45°, then the other at 45°, and leaves; each bounce keeps only the fraction R(45°) (Fresnel, unpolarised).", "Num sulco de 90° o raio encontra uma parede a 45°, depois a outra a 45°, e sai; cada reflexão guarda só a fração R(45°) (Fresnel, não polarizada)."),
-        "R_rough = R(45°)²",
-        r"R_{rough} = R(45^\circ)^2",
-        format!("{}²", num(r45)),
-        Value::Number(rough),
-        "",
-    );
-    w.step(
-        w.t(
+    w.push(Step::new(w.t("In a 90° groove the ray meets one wall at 45°, then the other at 45°, and leaves; each bounce keeps only the fraction R(45°) (Fresnel, unpolarised).", "Num sulco de 90° o raio encontra uma parede a 45°, depois a outra a 45°, e sai; cada reflexão guarda só a fração R(45°) (Fresnel, não polarizada)."))
+.math("R_rough = R(45°)²", r"R_{rough} = R(45^\circ)^2")
+.with(format!("{}²", w.num(r45)))
+.value(Value::Number(rough), ""));
+    w.push(Step::new(w.t(
             "Absorption of each surface, 1 − R:",
             "Absorção de cada superfície, 1 − R:",
-        ),
-        "A_polished = 1 − R, A_rough = 1 − R_rough",
-        r"A_{pol} = 1 - R,\quad A_{rough} = 1 - R_{rough}",
-        format!("1 − {} ; 1 − {}", num(r0), num(rough)),
-        Value::Numbers(vec![1.0 - r0, 1.0 - rough]),
-        "",
-    );
+        ))
+.math("A_polished = 1 − R, A_rough = 1 − R_rough", r"A_{pol} = 1 - R,\quad A_{rough} = 1 - R_{rough}")
+.with(format!("1 − {} ; 1 − {}", w.num(r0), w.num(rough)))
+.value(Value::Vector(vec![1.0 - r0, 1.0 - rough]), ""));
     w.note(w.t(
         "Kirchhoff's law (Observation 6.4): in thermal equilibrium a surface emits, at each wavelength and direction, as much as it absorbs (emissivity = absorptivity). So the one that absorbs more also emits more.",
         "Lei de Kirchhoff (Observação 6.4): em equilíbrio térmico uma superfície emite, em cada comprimento de onda e direção, tanto quanto absorve (emissividade = absortividade). Logo a que absorve mais também emite mais.",
@@ -390,7 +325,7 @@ pub(crate) fn ex_6_7(i: &Inputs, w: &mut Work) -> Result<()> {
     w.answer(&w.t("emits more", "emite mais"), Value::Text(rougher), "");
     w.answer(
         "A_polished, A_rough",
-        Value::Numbers(vec![1.0 - r0, 1.0 - rough]),
+        Value::Vector(vec![1.0 - r0, 1.0 - rough]),
         "",
     );
     Ok(())
@@ -409,30 +344,22 @@ pub(crate) fn ex_6_8(i: &Inputs, w: &mut Work) -> Result<()> {
         "Cada fonte ilumina a face do anteparo voltada para ela, em incidência normal (cos θ = 1); a lei de Lambert dá E = I/x².",
     ));
     let x = photometry::equal_illuminance_position(i1, i2, d)?;
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "Equal illuminance, I₁/x² = I₂/(D − x)², with 0 < x < D; taking square roots:",
             "Iluminâncias iguais, I₁/x² = I₂/(D − x)², com 0 < x < D; tirando raízes:",
-        ),
-        "x = D √I₁ / (√I₁ + √I₂)",
-        r"x = \frac{D\sqrt{I_1}}{\sqrt{I_1} + \sqrt{I_2}}",
-        format!("{} · √{} / (√{} + √{})", num(d), num(i1), num(i1), num(i2)),
-        Value::Number(x),
-        "m",
-    );
+        ))
+.math("x = D √I₁ / (√I₁ + √I₂)", r"x = \frac{D\sqrt{I_1}}{\sqrt{I_1} + \sqrt{I_2}}")
+.with(format!("{} · √{} / (√{} + √{})", w.num(d), w.num(i1), w.num(i1), w.num(i2)))
+.value(Value::Number(x), "m"));
     let e1 = photometry::lambert_illuminance(i1, 0.0, x)?;
     let e2 = photometry::lambert_illuminance(i2, 0.0, d - x)?;
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "Check: the illuminance of each face.",
             "Verificação: a iluminância de cada face.",
-        ),
-        "E₁ = I₁/x², E₂ = I₂/(D − x)²",
-        r"E_1 = \frac{I_1}{x^2},\quad E_2 = \frac{I_2}{(D-x)^2}",
-        format!("{}/{}² ; {}/{}²", num(i1), num(x), num(i2), num(d - x)),
-        Value::Numbers(vec![e1, e2]),
-        "lux",
-    );
+        ))
+.math("E₁ = I₁/x², E₂ = I₂/(D − x)²", r"E_1 = \frac{I_1}{x^2},\quad E_2 = \frac{I_2}{(D-x)^2}")
+.with(format!("{}/{}² ; {}/{}²", w.num(i1), w.num(x), w.num(i2), w.num(d - x)))
+.value(Value::Vector(vec![e1, e2]), "lux"));
     w.note(w.t(
         "The other root of the quadratic, x = D√I₁/(√I₁ − √I₂), lies outside the segment: there both sources light the same face, so it does not answer the question.",
         "A outra raiz da quadrática, x = D√I₁/(√I₁ − √I₂), fica fora do segmento: lá as duas fontes iluminam a mesma face, então não responde à pergunta.",
@@ -477,44 +404,32 @@ pub(crate) fn ex_6_9(i: &Inputs, w: &mut Work) -> Result<()> {
         "A está à mesma distância r das duas lâmpadas, ambas à mesma altura h, logo ambas são vistas de A sob o mesmo ângulo: cos θ = h/r.",
     ));
     let r = photometry::equidistant_source_distance(i1 + i2, h, e)?;
-    w.step(
-        w.t("Lambert's law for both lamps: E = (I₁ + I₂) cos θ / r² = (I₁ + I₂) h / r³; solved for r:", "Lei de Lambert para as duas lâmpadas: E = (I₁ + I₂) cos θ / r² = (I₁ + I₂) h / r³; resolvida para r:"),
-        "r = ((I₁ + I₂) h / E)^(1/3)",
-        r"r = \left(\frac{(I_1+I_2)\,h}{E}\right)^{1/3}",
-        format!("(({} + {}) · {} / {})^(1/3)", num(i1), num(i2), num(h), num(e)),
-        Value::Number(r),
-        "m",
-    );
+    w.push(Step::new(w.t("Lambert's law for both lamps: E = (I₁ + I₂) cos θ / r² = (I₁ + I₂) h / r³; solved for r:", "Lei de Lambert para as duas lâmpadas: E = (I₁ + I₂) cos θ / r² = (I₁ + I₂) h / r³; resolvida para r:"))
+.math("r = ((I₁ + I₂) h / E)^(1/3)", r"r = \left(\frac{(I_1+I_2)\,h}{E}\right)^{1/3}")
+.with(format!("(({} + {}) · {} / {})^(1/3)", w.num(i1), w.num(i2), w.num(h), w.num(e)))
+.value(Value::Number(r), "m"));
     let theta = (h / r).acos();
     let check = photometry::lambert_illuminance(i1, theta, r)?
         + photometry::lambert_illuminance(i2, theta, r)?;
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "Check with Lambert's law for each lamp:",
             "Verificação com a lei de Lambert para cada lâmpada:",
-        ),
-        "E = I₁ cos θ / r² + I₂ cos θ / r²",
-        r"E = \frac{I_1\cos\theta}{r^2} + \frac{I_2\cos\theta}{r^2}",
-        format!(
+        ))
+.math("E = I₁ cos θ / r² + I₂ cos θ / r²", r"E = \frac{I_1\cos\theta}{r^2} + \frac{I_2\cos\theta}{r^2}")
+.with(format!(
             "({} + {}) · ({}/{}) / {}²",
-            num(i1),
-            num(i2),
-            num(h),
-            num(r),
-            num(r)
-        ),
-        Value::Number(check),
-        "lux",
-    );
+            w.num(i1),
+            w.num(i2),
+            w.num(h),
+            w.num(r),
+            w.num(r)
+        ))
+.value(Value::Number(check), "lux"));
     let s = photometry::equidistant_sources_separation(r, h, offset)?;
-    w.step(
-        w.t("Each lamp's foot is √(r² − h² − offset²) from the foot of the perpendicular through A; the lamps are twice that apart:", "O pé de cada lâmpada está a √(r² − h² − offset²) do pé da perpendicular por A; as lâmpadas distam o dobro disso:"),
-        "s = 2 √(r² − h² − offset²)",
-        r"s = 2\sqrt{r^2 - h^2 - \mathrm{offset}^2}",
-        format!("2 √({}² − {}² − {}²)", num(r), num(h), num(offset)),
-        Value::Number(s),
-        "m",
-    );
+    w.push(Step::new(w.t("Each lamp's foot is √(r² − h² − offset²) from the foot of the perpendicular through A; the lamps are twice that apart:", "O pé de cada lâmpada está a √(r² − h² − offset²) do pé da perpendicular por A; as lâmpadas distam o dobro disso:"))
+.math("s = 2 √(r² − h² − offset²)", r"s = 2\sqrt{r^2 - h^2 - \mathrm{offset}^2}")
+.with(format!("2 √({}² − {}² − {}²)", w.num(r), w.num(h), w.num(offset)))
+.value(Value::Number(s), "m"));
     w.answer("r", Value::Number(r), "m");
     w.answer(
         &w.t("distance between the lamps", "distância entre as lâmpadas"),
@@ -533,28 +448,20 @@ pub(crate) fn ex_6_16(i: &Inputs, w: &mut Work) -> Result<()> {
     let phi = i.num("Phi");
     let dir = i.vec3("direction");
     let unit = crate::error::unit("direction", dir)?;
-    w.step(
-        w.t("The direction only needs to be normalised; an isotropic source has the same intensity in all of them.", "A direção só precisa ser normalizada; uma fonte isotrópica tem a mesma intensidade em todas."),
-        "d̂ = d / |d|",
-        r"\hat d = \frac{d}{|d|}",
-        format!("{} / {}", vector(&dir.to_array()), num(dir.length())),
-        Value::Numbers(unit.to_array().to_vec()),
-        "",
-    );
+    w.push(Step::new(w.t("The direction only needs to be normalised; an isotropic source has the same intensity in all of them.", "A direção só precisa ser normalizada; uma fonte isotrópica tem a mesma intensidade em todas."))
+.math("d̂ = d / |d|", r"\hat d = \frac{d}{|d|}")
+.with(format!("{} / {}", w.vector(&dir.to_array()), w.num(dir.length())))
+.value(Value::Vector(unit.to_array().to_vec()), ""));
     let intensity = photometry::isotropic_intensity(phi)?;
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "The flux leaves evenly through 4π sr:",
             "O fluxo sai igualmente por 4π sr:",
-        ),
-        "I = Φ / (4π)",
-        r"I = \frac{\Phi}{4\pi}",
-        format!("{} / (4π)", num(phi)),
-        Value::Number(intensity),
-        "cd",
-    );
+        ))
+.math("I = Φ / (4π)", r"I = \frac{\Phi}{4\pi}")
+.with(format!("{} / (4π)", w.num(phi)))
+.value(Value::Number(intensity), "cd"));
     w.answer(
-        &format!("I {}", vector(&dir.to_array())),
+        &format!("I {}", w.vector(&dir.to_array())),
         Value::Number(intensity),
         "cd",
     );

@@ -1,18 +1,15 @@
 //! Exercises 6.10–6.14: the reflection vector, Phong's model, Blinn's halfway vector (§6.3).
 
 use super::exercise::{Inputs, Kind, Spec, spec};
-use super::solution::{Value, Work, num, vector};
+use crate::report::{Step, Value, Work, formula};
 use crate::error::{Result, unit};
 use crate::local::{self, LightTerm, Material};
 use glam::DVec3;
 
 fn v3(v: DVec3) -> Value {
-    Value::Numbers(v.to_array().to_vec())
+    Value::Vector(v.to_array().to_vec())
 }
 
-fn vs(v: DVec3) -> String {
-    vector(&v.to_array())
-}
 
 pub(crate) const SPECS_6_10: &[Spec] = &[spec("N", Kind::Numbers(3)), spec("L", Kind::Numbers(3))];
 
@@ -23,53 +20,26 @@ pub(crate) fn ex_6_10(i: &Inputs, w: &mut Work) -> Result<()> {
         "Let N and L be unit vectors from the surface point, N the normal and L towards the light. The law of reflection: R lies in the plane of N and L, on the other side of N, at the same angle θ from N.",
         "Sejam N e L vetores unitários a partir do ponto, N a normal e L para a luz. A lei da reflexão: R está no plano de N e L, do outro lado de N, com o mesmo ângulo θ em relação a N.",
     ));
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "Split L into its part along N (the projection) and its part across N:",
             "Decomponha L na parte ao longo de N (a projeção) e na parte transversal a N:",
-        ),
-        "L = N(N·L) + (L − N(N·L))",
-        r"L = N(N\cdot L) + \bigl(L - N(N\cdot L)\bigr)",
-        String::new(),
-        Value::None,
-        "",
-    );
-    w.step(
-        w.t("Mirroring about N keeps the part along N and reverses the part across it (same angle, other side, same plane):", "Espelhar em relação a N mantém a parte ao longo de N e inverte a transversal (mesmo ângulo, outro lado, mesmo plano):"),
-        "R = N(N·L) − (L − N(N·L))",
-        r"R = N(N\cdot L) - \bigl(L - N(N\cdot L)\bigr)",
-        String::new(),
-        Value::None,
-        "",
-    );
-    w.step(
-        w.t("Collecting terms:", "Agrupando os termos:"),
-        "R = 2N(N·L) − L",
-        r"R = 2N(N\cdot L) - L",
-        String::new(),
-        Value::None,
-        "",
-    );
+        ))
+.math("L = N(N·L) + (L − N(N·L))", r"L = N(N\cdot L) + \bigl(L - N(N\cdot L)\bigr)"));
+    w.push(Step::new(w.t("Mirroring about N keeps the part along N and reverses the part across it (same angle, other side, same plane):", "Espelhar em relação a N mantém a parte ao longo de N e inverte a transversal (mesmo ângulo, outro lado, mesmo plano):"))
+.math("R = N(N·L) − (L − N(N·L))", r"R = N(N\cdot L) - \bigl(L - N(N\cdot L)\bigr)"));
+    w.push(Step::new(w.t("Collecting terms:", "Agrupando os termos:"))
+.formula(formula::REFLECTION_VECTOR));
     let r = local::reflection_vector(n, l)?;
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "Numerical check with the given N and L:",
             "Verificação numérica com os N e L dados:",
-        ),
-        "R = 2N(N·L) − L",
-        r"R = 2N(N\cdot L) - L",
-        format!("2 · {} · {} − {}", vs(n), num(n.dot(l)), vs(l)),
-        v3(r),
-        "",
-    );
-    w.step(
-        w.t("Same angle with N (N·R = N·L), unit length, and in the plane of N and L ((N × L)·R = 0):", "Mesmo ângulo com N (N·R = N·L), comprimento unitário, e no plano de N e L ((N × L)·R = 0):"),
-        "(N·R, N·L, |R|, (N × L)·R)",
-        r"(N\cdot R,\ N\cdot L,\ |R|,\ (N\times L)\cdot R)",
-        String::new(),
-        Value::Numbers(vec![n.dot(r), n.dot(l), r.length(), n.cross(l).dot(r)]),
-        "",
-    );
+        ))
+.formula(formula::REFLECTION_VECTOR)
+.with(format!("2 · {} · {} − {}", w.vec3(n), w.num(n.dot(l)), w.vec3(l)))
+.value(v3(r), ""));
+    w.push(Step::new(w.t("Same angle with N (N·R = N·L), unit length, and in the plane of N and L ((N × L)·R = 0):", "Mesmo ângulo com N (N·R = N·L), comprimento unitário, e no plano de N e L ((N × L)·R = 0):"))
+.math("(N·R, N·L, |R|, (N × L)·R)", r"(N\cdot R,\ N\cdot L,\ |R|,\ (N\times L)\cdot R)")
+.value(Value::Vector(vec![n.dot(r), n.dot(l), r.length(), n.cross(l).dot(r)]), ""));
     w.answer("R", Value::Text("R = 2N(N·L) − L".into()), "");
     w.answer(
         &w.t("R for the given N, L", "R para os N, L dados"),
@@ -117,67 +87,43 @@ fn phong_cases(i: &Inputs, w: &mut Work, attenuation: Option<(f64, f64)>) -> Res
         w.inconsistency(format!(
             "{} {} {} {}; {}",
             w.t("the normal", "a normal"),
-            vs(raw_n),
+            w.vec3(raw_n),
             w.t("is not a unit vector: its length is", "não é unitária: seu comprimento é"),
-            num(raw_n.length()),
+            w.num(raw_n.length()),
             w.t("only its direction is meant, so it is normalised (used as given, it would scale N·L and R).", "só a direção importa, então ela é normalizada (usada como dada, escalaria N·L e R)."),
         ));
     }
     let n = unit("N", raw_n)?;
-    w.step(
-        w.t("Unit normal:", "Normal unitária:"),
-        "N = n / |n|",
-        r"N = \frac{n}{|n|}",
-        format!("{} / {}", vs(raw_n), num(raw_n.length())),
-        v3(n),
-        "",
-    );
+    w.push(Step::new(w.t("Unit normal:", "Normal unitária:"))
+.math("N = n / |n|", r"N = \frac{n}{|n|}")
+.with(format!("{} / {}", w.vec3(raw_n), w.num(raw_n.length())))
+.value(v3(n), ""));
     let l = unit("L", f - p)?;
-    w.step(
-        w.t("Unit vector to the light:", "Vetor unitário para a fonte:"),
-        "L = (F − P) / |F − P|",
-        r"L = \frac{F - P}{|F - P|}",
-        format!("{} / {}", vs(f - p), num((f - p).length())),
-        v3(l),
-        "",
-    );
+    w.push(Step::new(w.t("Unit vector to the light:", "Vetor unitário para a fonte:"))
+.math("L = (F − P) / |F − P|", r"L = \frac{F - P}{|F - P|}")
+.with(format!("{} / {}", w.vec3(f - p), w.num((f - p).length())))
+.value(v3(l), ""));
     let v = unit("V", o - p)?;
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "Unit vector to the observer:",
             "Vetor unitário para o observador:",
-        ),
-        "V = (O − P) / |O − P|",
-        r"V = \frac{O - P}{|O - P|}",
-        format!("{} / {}", vs(o - p), num((o - p).length())),
-        v3(v),
-        "",
-    );
+        ))
+.math("V = (O − P) / |O − P|", r"V = \frac{O - P}{|O - P|}")
+.with(format!("{} / {}", w.vec3(o - p), w.num((o - p).length())))
+.value(v3(v), ""));
     let r = local::reflection_vector(n, l)?;
-    w.step(
-        w.t("Diffuse cosine:", "Cosseno difuso:"),
-        "N·L",
-        r"N\cdot L",
-        format!("{} · {}", vs(n), vs(l)),
-        Value::Number(n.dot(l)),
-        "",
-    );
-    w.step(
-        w.t("Reflection vector:", "Vetor de reflexão:"),
-        "R = 2N(N·L) − L",
-        r"R = 2N(N\cdot L) - L",
-        format!("2 · {} · {} − {}", vs(n), num(n.dot(l)), vs(l)),
-        v3(r),
-        "",
-    );
-    w.step(
-        w.t("Specular cosine:", "Cosseno especular:"),
-        "R·V",
-        r"R\cdot V",
-        format!("{} · {}", vs(r), vs(v)),
-        Value::Number(r.dot(v)),
-        "",
-    );
+    w.push(Step::new(w.t("Diffuse cosine:", "Cosseno difuso:"))
+.math("N·L", r"N\cdot L")
+.with(format!("{} · {}", w.vec3(n), w.vec3(l)))
+.value(Value::Number(n.dot(l)), ""));
+    w.push(Step::new(w.t("Reflection vector:", "Vetor de reflexão:"))
+.formula(formula::REFLECTION_VECTOR)
+.with(format!("2 · {} · {} − {}", w.vec3(n), w.num(n.dot(l)), w.vec3(l)))
+.value(v3(r), ""));
+    w.push(Step::new(w.t("Specular cosine:", "Cosseno especular:"))
+.math("R·V", r"R\cdot V")
+.with(format!("{} · {}", w.vec3(r), w.vec3(v)))
+.value(Value::Number(r.dot(v)), ""));
     let ka = i.num("ka");
     let (kd_l, kd, ks) = (i.num("kd_lambert"), i.num("kd"), i.num("ks"));
     let (nb, ns) = (i.num("n_broad"), i.num("n_sharp"));
@@ -191,29 +137,25 @@ fn phong_cases(i: &Inputs, w: &mut Work, attenuation: Option<(f64, f64)>) -> Res
         w.assume(format!(
             "{} k_d = {} {} (--set kd_lambert=…); {} k_d = {}, k_s = {} (Observation 6.8: k_d + k_s = 1; --set kd=…, ks=…), n = {} {} n = {} {} (--set n_broad=…, n_sharp=…); k_a = {} (--set ka=…).",
             w.t("the statement gives no coefficients. Case 1, a perfect Lambertian surface, reflects all the light diffusely:", "o enunciado não dá coeficientes. Caso 1, uma superfície lambertiana perfeita, reflete toda a luz difusamente:"),
-            num(kd_l),
+            w.num(kd_l),
             w.t("and k_s = 0", "e k_s = 0"),
             w.t("cases 2 and 3:", "casos 2 e 3:"),
-            num(kd),
-            num(ks),
-            num(nb),
+            w.num(kd),
+            w.num(ks),
+            w.num(nb),
             w.t("for the broad highlights and", "para os brilhos extensos e"),
-            num(ns),
+            w.num(ns),
             w.t("for the small sharp ones", "para os bem limitados"),
-            num(ka),
+            w.num(ka),
         ));
     }
     let f_at = match attenuation {
         None => 1.0,
         Some((x, f)) => {
-            w.step(
-                w.t("The attenuation factor:", "O fator de atenuação:"),
-                "f_at = 1 / x²",
-                r"f_{at} = \frac{1}{x^2}",
-                format!("1 / {}²", num(x)),
-                Value::Number(f),
-                "",
-            );
+            w.push(Step::new(w.t("The attenuation factor:", "O fator de atenuação:"))
+.math("f_at = 1 / x²", r"f_{at} = \frac{1}{x^2}")
+.with(format!("1 / {}²", w.num(x)))
+.value(Value::Number(f), ""));
             f
         }
     };
@@ -241,32 +183,28 @@ fn phong_cases(i: &Inputs, w: &mut Work, attenuation: Option<(f64, f64)>) -> Res
     for (k, (name, m)) in cases.iter().enumerate() {
         let res = local::phong_model(m, 0.0, &light, n, v)?;
         let c = &res.lights[0];
-        w.step(
-            format!(
+        w.push(Step::new(format!(
                 "{name} (Eq. 6.3): k_d = {}, k_s = {}, n = {}.",
-                num(m.kd),
-                num(m.ks),
-                num(m.exponent)
-            ),
-            &format!("I_P = k_a I_A + {fat}I (k_d N·L + k_s (R·V)ⁿ)"),
-            &format!(r"I_P = k_a I_A + {fat_tex}I\,\bigl(k_d\,N\cdot L + k_s\,(R\cdot V)^n\bigr)"),
-            format!(
+                w.num(m.kd),
+                w.num(m.ks),
+                w.num(m.exponent)
+            ))
+.math(&format!("I_P = k_a I_A + {fat}I (k_d N·L + k_s (R·V)ⁿ)"), &format!(r"I_P = k_a I_A + {fat_tex}I\,\bigl(k_d\,N\cdot L + k_s\,(R\cdot V)^n\bigr)"))
+.with(format!(
                 "{}{} · ({} · {} + {} · {}^{})",
                 if attenuation.is_some() {
-                    format!("{} · ", num(f_at))
+                    format!("{} · ", w.num(f_at))
                 } else {
                     String::new()
                 },
-                num(intensity),
-                num(m.kd),
-                num(c.n_dot_l),
-                num(m.ks),
-                num(c.specular_cosine),
-                num(m.exponent)
-            ),
-            Value::Number(res.total),
-            "",
-        );
+                w.num(intensity),
+                w.num(m.kd),
+                w.num(c.n_dot_l),
+                w.num(m.ks),
+                w.num(c.specular_cosine),
+                w.num(m.exponent)
+            ))
+.value(Value::Number(res.total), ""));
         w.answer(
             &format!("{} {}", w.t("case", "caso"), k + 1),
             Value::Number(res.total),
@@ -323,66 +261,46 @@ pub(crate) fn ex_6_13(i: &Inputs, w: &mut Work) -> Result<()> {
         "α is the angle between R and V; β the angle between N and H = (L + V)/|L + V|.",
         "α é o ângulo entre R e V; β o ângulo entre N e H = (L + V)/|L + V|.",
     ));
-    w.step(
-        w.t("Coplanar case: measure signed angles from N in the common plane. L is at θ_L; its mirror R at −θ_L; V at θ_V.", "Caso coplanar: meça ângulos orientados a partir de N no plano comum. L está em θ_L; seu espelho R em −θ_L; V em θ_V."),
-        "α = |θ_V − (−θ_L)| = |θ_V + θ_L|",
-        r"\alpha = |\theta_V - (-\theta_L)| = |\theta_V + \theta_L|",
-        String::new(),
-        Value::None,
-        "",
-    );
-    w.step(
-        w.t(
+    w.push(Step::new(w.t("Coplanar case: measure signed angles from N in the common plane. L is at θ_L; its mirror R at −θ_L; V at θ_V.", "Caso coplanar: meça ângulos orientados a partir de N no plano comum. L está em θ_L; seu espelho R em −θ_L; V em θ_V."))
+.math("α = |θ_V − (−θ_L)| = |θ_V + θ_L|", r"\alpha = |\theta_V - (-\theta_L)| = |\theta_V + \theta_L|"));
+    w.push(Step::new(w.t(
             "H bisects L and V, so it lies at the mean of their angles:",
             "H é a bissetriz de L e V, logo fica na média de seus ângulos:",
-        ),
-        "β = |(θ_L + θ_V)/2| = α/2",
-        r"\beta = \left|\frac{\theta_L + \theta_V}{2}\right| = \frac{\alpha}{2}",
-        String::new(),
-        Value::None,
-        "",
-    );
+        ))
+.math("β = |(θ_L + θ_V)/2| = α/2", r"\beta = \left|\frac{\theta_L + \theta_V}{2}\right| = \frac{\alpha}{2}"));
     let (a1, b1, r1, h1) = angles(n, l, i.vec3("V_coplanar"))?;
-    w.step(
-        format!(
+    w.push(Step::new(format!(
             "{} V = {}: R = {}, H = {}.",
             w.t(
                 "Check on numbers, coplanar",
                 "Verificação numérica, coplanar"
             ),
-            vs(i.vec3("V_coplanar")),
-            vs(r1),
-            vs(h1)
-        ),
-        "α = acos(R·V), β = acos(N·H)",
-        r"\alpha = \arccos(R\cdot V),\quad \beta = \arccos(N\cdot H)",
-        format!(
+            w.vec3(i.vec3("V_coplanar")),
+            w.vec3(r1),
+            w.vec3(h1)
+        ))
+.math("α = acos(R·V), β = acos(N·H)", r"\alpha = \arccos(R\cdot V),\quad \beta = \arccos(N\cdot H)")
+.with(format!(
             "α = {}°, 2β = {}°",
-            num(a1.to_degrees()),
-            num(2.0 * b1.to_degrees())
-        ),
-        Value::Numbers(vec![a1.to_degrees(), 2.0 * b1.to_degrees()]),
-        "°",
-    );
+            w.num(a1.to_degrees()),
+            w.num(2.0 * b1.to_degrees())
+        ))
+.value(Value::Vector(vec![a1.to_degrees(), 2.0 * b1.to_degrees()]), "°"));
     let (a2, b2, r2, h2) = angles(n, l, i.vec3("V_skew"))?;
-    w.step(
-        format!(
+    w.push(Step::new(format!(
             "{} V = {}: R = {}, H = {}.",
             w.t("Not coplanar, with", "Não coplanar, com"),
-            vs(i.vec3("V_skew")),
-            vs(r2),
-            vs(h2)
-        ),
-        "α = acos(R·V), β = acos(N·H)",
-        r"\alpha = \arccos(R\cdot V),\quad \beta = \arccos(N\cdot H)",
-        format!(
+            w.vec3(i.vec3("V_skew")),
+            w.vec3(r2),
+            w.vec3(h2)
+        ))
+.math("α = acos(R·V), β = acos(N·H)", r"\alpha = \arccos(R\cdot V),\quad \beta = \arccos(N\cdot H)")
+.with(format!(
             "α = {}°, 2β = {}°",
-            num(a2.to_degrees()),
-            num(2.0 * b2.to_degrees())
-        ),
-        Value::Numbers(vec![a2.to_degrees(), 2.0 * b2.to_degrees()]),
-        "°",
-    );
+            w.num(a2.to_degrees()),
+            w.num(2.0 * b2.to_degrees())
+        ))
+.value(Value::Vector(vec![a2.to_degrees(), 2.0 * b2.to_degrees()]), "°"));
     w.note(w.t(
         "Out of the plane, the angle between R and V and the angle between N and H are measured in different planes, and the equality fails; it holds only approximately for small angles.",
         "Fora do plano, o ângulo entre R e V e o ângulo entre N e H são medidos em planos diferentes, e a igualdade falha; vale só aproximadamente para ângulos pequenos.",
@@ -402,7 +320,7 @@ pub(crate) fn ex_6_13(i: &Inputs, w: &mut Work) -> Result<()> {
     );
     w.answer(
         "α, 2β (skew)",
-        Value::Numbers(vec![a2.to_degrees(), 2.0 * b2.to_degrees()]),
+        Value::Vector(vec![a2.to_degrees(), 2.0 * b2.to_degrees()]),
         "°",
     );
     Ok(())
@@ -430,17 +348,13 @@ pub(crate) fn ex_6_14(i: &Inputs, w: &mut Work) -> Result<()> {
         "Com a fonte e o observador muito distantes, L e V são os mesmos em todos os pontos da superfície (Observação 6.7).",
     ));
     let h = local::halfway_vector(l, v)?;
-    w.step(
-        w.t(
+    w.push(Step::new(w.t(
             "So H depends only on L and V: it is computed once for the whole scene.",
             "Então H depende só de L e V: é calculado uma vez para toda a cena.",
-        ),
-        "H = (L + V)/|L + V|",
-        r"H = \frac{L+V}{|L+V|}",
-        format!("({} + {}) / {}", vs(l), vs(v), num((l + v).length())),
-        v3(h),
-        "",
-    );
+        ))
+.formula(formula::HALF_VECTOR)
+.with(format!("({} + {}) / {}", w.vec3(l), w.vec3(v), w.num((l + v).length())))
+.value(v3(h), ""));
     let (n1, n2) = (
         DVec3::new(0.0, 0.2, 1.0).normalize(),
         DVec3::new(0.3, -0.1, 1.0).normalize(),
@@ -449,42 +363,29 @@ pub(crate) fn ex_6_14(i: &Inputs, w: &mut Work) -> Result<()> {
         local::reflection_vector(n1, l)?,
         local::reflection_vector(n2, l)?,
     );
-    w.step(
-        w.t("R depends on N, so Eq. 6.3 must rebuild it at every point; for two normals N₁, N₂ of the same surface:", "R depende de N, então a Eq. 6.3 precisa reconstruí-lo em cada ponto; para duas normais N₁, N₂ da mesma superfície:"),
-        "R₁ = 2N₁(N₁·L) − L,  R₂ = 2N₂(N₂·L) − L",
-        r"R_1 = 2N_1(N_1\cdot L) - L,\quad R_2 = 2N_2(N_2\cdot L) - L",
-        format!("N₁ = {}, N₂ = {}", vs(n1), vs(n2)),
-        Value::Numbers([r1.to_array(), r2.to_array()].concat()),
-        "",
-    );
+    w.push(Step::new(w.t("R depends on N, so Eq. 6.3 must rebuild it at every point; for two normals N₁, N₂ of the same surface:", "R depende de N, então a Eq. 6.3 precisa reconstruí-lo em cada ponto; para duas normais N₁, N₂ da mesma superfície:"))
+.math("R₁ = 2N₁(N₁·L) − L,  R₂ = 2N₂(N₂·L) − L", r"R_1 = 2N_1(N_1\cdot L) - L,\quad R_2 = 2N_2(N_2\cdot L) - L")
+.with(format!("N₁ = {}, N₂ = {}", w.vec3(n1), w.vec3(n2)))
+.value(Value::Vector([r1.to_array(), r2.to_array()].concat()), ""));
     // Operation counts per point for the specular term; N·L is shared with the diffuse term.
     let (phong_mul, phong_add) = (7.0, 5.0);
     let (blinn_mul, blinn_add) = (3.0, 2.0);
-    w.step(
-        w.t("Specular cost per point (N·L is already there for the diffuse term). Phong: 2(N·L) 1 ×, times N 3 ×, minus L 3 +, then R·V 3 × and 2 +. Blinn: N·H, 3 × and 2 +.", "Custo especular por ponto (N·L já existe para o termo difuso). Phong: 2(N·L) 1 ×, vezes N 3 ×, menos L 3 +, depois R·V 3 × e 2 +. Blinn: N·H, 3 × e 2 +."),
-        "Phong: 7 × + 5 +;  Blinn: 3 × + 2 +",
-        r"\text{Phong: } 7\times + 5+;\quad \text{Blinn: } 3\times + 2+",
-        String::new(),
-        Value::Numbers(vec![phong_mul, phong_add, blinn_mul, blinn_add]),
-        "",
-    );
+    w.push(Step::new(w.t("Specular cost per point (N·L is already there for the diffuse term). Phong: 2(N·L) 1 ×, times N 3 ×, minus L 3 +, then R·V 3 × and 2 +. Blinn: N·H, 3 × and 2 +.", "Custo especular por ponto (N·L já existe para o termo difuso). Phong: 2(N·L) 1 ×, vezes N 3 ×, menos L 3 +, depois R·V 3 × e 2 +. Blinn: N·H, 3 × e 2 +."))
+.math("Phong: 7 × + 5 +;  Blinn: 3 × + 2 +", r"\text{Phong: } 7\times + 5+;\quad \text{Blinn: } 3\times + 2+")
+.value(Value::Vector(vec![phong_mul, phong_add, blinn_mul, blinn_add]), ""));
     let saved = (phong_mul + phong_add - blinn_mul - blinn_add) * points;
-    w.step(
-        format!(
+    w.push(Step::new(format!(
             "{} {} {}",
             w.t("Over", "Em"),
-            num(points),
+            w.num(points),
             w.t(
                 "points the halfway vector saves:",
                 "pontos o vetor bissetor economiza:"
             )
-        ),
-        "(12 − 5) × points",
-        r"(12 - 5)\times\text{points}",
-        format!("7 × {}", num(points)),
-        Value::Number(saved),
-        w.t("operations", "operações").as_str(),
-    );
+        ))
+.math("(12 − 5) × points", r"(12 - 5)\times\text{points}")
+.with(format!("7 × {}", w.num(points)))
+.value(Value::Number(saved), w.t("operations", "operações").as_str()));
     w.note(w.t(
         "When the light or the viewer is near, L or V changes from point to point and H must be recomputed too (an addition and a normalisation, with a square root): the advantage is lost.",
         "Quando a fonte ou o observador está próximo, L ou V muda de ponto a ponto e H também precisa ser recalculado (uma soma e uma normalização, com raiz quadrada): a vantagem se perde.",

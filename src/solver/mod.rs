@@ -3,8 +3,8 @@
 //!
 //! The exercises are data ([`exercise`]): the 22 files of `exercises/` are built into the
 //! library, and any other file of the same schema can be solved too. A solution
-//! ([`solution::Solution`]) is a list of steps — what is done, the formula in Unicode and LaTeX,
-//! the formula with the numbers, the value — and the answers; [`render`] prints it as text,
+//! ([`crate::report::Solution`]) is a list of steps — what is done, the formula in Unicode and LaTeX,
+//! the formula with the numbers, the value — and the answers; [`crate::report::render`] prints it as text,
 //! Markdown, LaTeX or JSON. Where a statement lacks data the solver states its assumption (and
 //! the `--set` that changes it); where the givens are inconsistent it says so and goes on with
 //! the physically right reading. [`calc`] evaluates single formulas.
@@ -14,7 +14,9 @@
 //! [`crate::radiosity`], [`crate::shading`] or [`crate::shadow`].
 //!
 //! ```
-//! use luz::solver::{builtin, solve, exercise::Lang, solution::Value};
+//! use luz::report::Lang;
+//! use luz::report::Value;
+//! use luz::solver::{builtin, solve};
 //! let s = solve(&builtin("6.8")?, Lang::En)?;
 //! assert_eq!(s.answers[0].value, Value::Number(4.0)); // 4 m from the 100 cd source
 //! # Ok::<(), luz::Error>(())
@@ -22,8 +24,6 @@
 
 pub mod calc;
 pub mod exercise;
-pub mod render;
-pub mod solution;
 
 mod geometry;
 mod global;
@@ -31,8 +31,8 @@ mod light;
 mod local;
 
 use crate::error::{Error, Result};
-use exercise::{Exercise, Inputs, Lang, Spec};
-use solution::{Solution, Work};
+use crate::report::{GivenLine, Lang, Solution, Value, Work};
+use exercise::{Exercise, Inputs, Spec};
 
 type SolveFn = fn(&Inputs, &mut Work) -> Result<()>;
 
@@ -122,9 +122,10 @@ pub fn builtin(id: &str) -> Result<Exercise> {
 /// givens that do not fit the solver, values outside their domains.
 ///
 /// ```
-/// use luz::solver::{builtin, solve, exercise::Lang};
+/// use luz::report::Lang;
+/// use luz::solver::{builtin, solve};
 /// let s = solve(&builtin("6.19")?, Lang::Pt)?;
-/// assert_eq!(s.answers[0].value, luz::solver::solution::Value::Text("sim".into()));
+/// assert_eq!(s.answers[0].value, luz::report::Value::Text("sim".into()));
 /// # Ok::<(), luz::Error>(())
 /// ```
 pub fn solve(exercise: &Exercise, lang: Lang) -> Result<Solution> {
@@ -133,63 +134,39 @@ pub fn solve(exercise: &Exercise, lang: Lang) -> Result<Solution> {
     let inputs = Inputs::new(exercise);
     let mut w = Work::new(lang);
     (e.solve)(&inputs, &mut w)?;
-    let given_step = given_summary(exercise, lang);
     let mut s = w.finish(
         &exercise.id,
         exercise.title.get(lang).to_string(),
         exercise.statement.get(lang).to_string(),
     );
-    s.steps.insert(0, given_step);
+    s.givens = givens(exercise, lang);
     Ok(s)
 }
 
-/// The first step of every solution: the givens, with their meanings.
-fn given_summary(exercise: &Exercise, lang: Lang) -> solution::Step {
+/// The givens with their meanings, one per line of the solution.
+fn givens(exercise: &Exercise, lang: Lang) -> Vec<GivenLine> {
     use exercise::GivenValue;
-    let list = exercise
+    exercise
         .givens
         .iter()
-        .map(|g| {
-            let v = match &g.value {
-                GivenValue::Number(x) => solution::num(*x),
-                GivenValue::Numbers(v) => solution::vector(v),
-                GivenValue::Text(t) => t.clone(),
-            };
-            let unit = if g.unit.is_empty() {
-                String::new()
-            } else {
-                format!(" {}", g.unit)
-            };
-            let mark = if g.assumed {
-                match lang {
-                    Lang::En => " (assumed)",
-                    Lang::Pt => " (suposto)",
-                }
-            } else {
-                ""
-            };
-            format!("{} = {v}{unit}{mark} — {}", g.name, g.meaning.get(lang))
+        .map(|g| GivenLine {
+            name: g.name.clone(),
+            value: match &g.value {
+                GivenValue::Number(x) => Value::Number(*x),
+                GivenValue::Numbers(v) => Value::Vector(v.clone()),
+                GivenValue::Text(t) => Value::Text(t.clone()),
+            },
+            unit: g.unit.clone(),
+            meaning: g.meaning.get(lang).to_string(),
+            assumed: g.assumed,
         })
-        .collect::<Vec<_>>()
-        .join("; ");
-    let label = match lang {
-        Lang::En => "Givens: ",
-        Lang::Pt => "Dados: ",
-    };
-    solution::Step {
-        text: format!("{label}{list}."),
-        formula: String::new(),
-        latex: String::new(),
-        substituted: String::new(),
-        value: solution::Value::None,
-        unit: String::new(),
-    }
+        .collect()
 }
 
 /// All 22 built-in exercises, solved in `lang`: the answer key.
 ///
 /// ```
-/// let key = luz::solver::answer_key(luz::solver::exercise::Lang::En)?;
+/// let key = luz::solver::answer_key(luz::report::Lang::En)?;
 /// assert_eq!(key.len(), 22);
 /// # Ok::<(), luz::Error>(())
 /// ```

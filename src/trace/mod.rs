@@ -20,6 +20,7 @@
 //! pixel's index), so the image does not depend on how rows are shared among threads. There is
 //! no acceleration structure: every ray tests every object, which the shipped scenes afford.
 
+pub mod explain;
 pub mod scene;
 
 use crate::error::Result;
@@ -33,8 +34,6 @@ use crate::light::Incidence;
 use crate::local::{self, LightTerm};
 use crate::optics::{self, Refraction};
 use crate::rng::SplitMix64;
-use crate::solver::exercise::Lang;
-use crate::solver::solution::{Solution, Value, Work, num, vector};
 use glam::DVec3;
 use rayon::prelude::*;
 use scene::{Scene, Shape, TraceLight};
@@ -126,27 +125,57 @@ fn mul(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[0] * b[0], a[1] * b[1], a[2] * b[2]]
 }
 
-/// An optional log of the ray tree, for `--explain`.
-struct Log<'a> {
-    work: &'a mut Work,
+/// What the ray tree does at each node, for a [`Recorder`]: the tracer reports these and
+/// computes nothing for them.
+pub(crate) enum Event<'a> {
+    /// The ray hit nothing: the background's colour.
+    Background { colour: [f64; 3] },
+    /// The nearest hit.
+    Hit {
+        object: &'a str,
+        material: &'a str,
+        t: f64,
+        point: DVec3,
+        normal: DVec3,
+        front_face: bool,
+    },
+    /// A light's shadow ray is blocked.
+    Shadowed { to_light: DVec3 },
+    /// A light's contribution through its shadow ray.
+    Lit {
+        to_light: DVec3,
+        intensity: f64,
+        n_dot_l: f64,
+        diffuse: f64,
+        specular: f64,
+        term: [f64; 3],
+    },
+    /// The Fresnel weights of a transparent hit.
+    Weights {
+        n1: f64,
+        n2: f64,
+        cos_i: f64,
+        reflectance: f64,
+        kr: f64,
+        kt: f64,
+    },
+    /// A reflected ray is followed.
+    Reflected { weight: f64, direction: DVec3 },
+    /// A refracted ray is followed.
+    Refracted { weight: f64, direction: DVec3 },
+    /// The colour a node returns.
+    Returned { colour: [f64; 3] },
 }
 
-impl Log<'_> {
-    fn step(&mut self, depth: usize, text: String, formula: &str, value: Value, unit: &str) {
-        let indent = "  ".repeat(depth);
-        self.work.step(
-            format!("{indent}{text}"),
-            formula,
-            "",
-            String::new(),
-            value,
-            unit,
-        );
-    }
+/// Receives the ray tree's events at their depth. Rendering uses `()`, which records nothing
+/// and costs nothing; `--explain` uses [`explain`]'s recorder.
+pub(crate) trait Recorder {
+    fn record(&mut self, depth: usize, event: Event<'_>);
 }
 
-fn rgb(c: [f64; 3]) -> Value {
-    Value::Numbers(c.to_vec())
+impl Recorder for () {
+    #[inline(always)]
+    fn record(&mut self, _: usize, _: Event<'_>) {}
 }
 
 impl Scene {
@@ -299,47 +328,38 @@ impl Scene {
         }
     }
 
-    fn trace(
+    fn trace<R: Recorder>(
         &self,
         ray: &Ray,
         depth: usize,
         max_depth: usize,
         counts: &mut RayCounts,
-        mut log: Option<&mut Log>,
+        rec: &mut R,
     ) -> [f64; 3] {
         let Some(hit) = self.nearest(ray) else {
-            if let Some(l) = log.as_deref_mut() {
-                l.step(
-                    depth,
-                    "no object: the background".into(),
-                    "",
-                    rgb(self.background),
-                    "",
-                );
-            }
+            rec.record(
+                depth,
+                Event::Background {
+                    colour: self.background,
+                },
+            );
             return self.background;
         };
         let m = &self.materials[hit.material];
         let n = hit.normal;
         let d = ray.direction.normalize();
         let v = -d;
-        if let Some(l) = log.as_deref_mut() {
-            l.step(
-                depth,
-                format!(
-                    "hit {} ({}) at t = {}, P = {}, N = {}{}",
-                    self.objects[hit.object].label,
-                    m.name,
-                    num(hit.t),
-                    vector(&hit.point.to_array()),
-                    vector(&n.to_array()),
-                    if hit.front_face { "" } else { " (from inside)" }
-                ),
-                "P = O + t D",
-                Value::Numbers(hit.point.to_array().to_vec()),
-                "",
-            );
-        }
+        rec.record(
+            depth,
+            Event::Hit {
+                object: &self.objects[hit.object].label,
+                material: &m.name,
+                t: hit.t,
+                point: hit.point,
+                normal: n,
+                front_face: hit.front_face,
+            },
+        );
         let mut colour = scale(mul(self.ambient, m.color), m.local.ka);
         self.for_each_light(hit.point, |inc, light_colour| {
             if inc.intensity == 0.0 || n.dot(inc.to_light) <= 0.0 {
@@ -353,18 +373,12 @@ impl Scene {
             let reach = inc.distance.map_or(f64::INFINITY, |dist| dist);
             let through = self.transmission(&shadow, reach);
             if through == 0.0 {
-                if let Some(l) = log.as_deref_mut() {
-                    l.step(
-                        depth + 1,
-                        format!(
-                            "light towards {}: in shadow",
-                            vector(&inc.to_light.to_array())
-                        ),
-                        "shadow ray blocked",
-                        Value::None,
-                        "",
-                    );
-                }
+                rec.record(
+                    depth + 1,
+                    Event::Shadowed {
+                        to_light: inc.to_light,
+                    },
+                );
                 return;
             }
             let Ok(c) =
@@ -379,22 +393,17 @@ impl Scene {
                 ),
                 through,
             );
-            if let Some(l) = log.as_deref_mut() {
-                l.step(
-                    depth + 1,
-                    format!(
-                        "light towards {}: I f_at = {}, N·L = {}, diffuse {}, specular {}",
-                        vector(&inc.to_light.to_array()),
-                        num(inc.intensity),
-                        num(c.n_dot_l),
-                        num(c.diffuse),
-                        num(c.specular)
-                    ),
-                    "(k_d (N·L) C + k_s f_s) I",
-                    rgb(term),
-                    "",
-                );
-            }
+            rec.record(
+                depth + 1,
+                Event::Lit {
+                    to_light: inc.to_light,
+                    intensity: inc.intensity,
+                    n_dot_l: c.n_dot_l,
+                    diffuse: c.diffuse,
+                    specular: c.specular,
+                    term,
+                },
+            );
             colour = add(colour, term);
         });
         if depth < max_depth {
@@ -425,41 +434,33 @@ impl Scene {
                     }
                     _ => kr += m.transparency, // total internal reflection: all to the reflected ray
                 }
-                if let Some(l) = log.as_deref_mut() {
-                    l.step(
-                        depth + 1,
-                        format!(
-                            "weights: n₁ = {}, n₂ = {}, cos θᵢ = {}, Fresnel R = {}",
-                            num(n1),
-                            num(n2),
-                            num(cos_i),
-                            num(r)
-                        ),
-                        "k_r, k_t",
-                        Value::Numbers(vec![kr, kt]),
-                        "",
-                    );
-                }
+                rec.record(
+                    depth + 1,
+                    Event::Weights {
+                        n1,
+                        n2,
+                        cos_i,
+                        reflectance: r,
+                        kr,
+                        kt,
+                    },
+                );
             }
             if let (true, Ok(rd)) = (kr > 0.0, optics::reflect(d, n)) {
-                {
-                    counts.reflected += 1;
-                    let r = Ray {
-                        origin: offset(hit.point, n),
+                counts.reflected += 1;
+                let r = Ray {
+                    origin: offset(hit.point, n),
+                    direction: rd,
+                };
+                rec.record(
+                    depth + 1,
+                    Event::Reflected {
+                        weight: kr,
                         direction: rd,
-                    };
-                    if let Some(l) = log.as_deref_mut() {
-                        l.step(
-                            depth + 1,
-                            format!("reflected ray, weight {}", num(kr)),
-                            "R = D − 2(D·N)N",
-                            Value::Numbers(rd.to_array().to_vec()),
-                            "",
-                        );
-                    }
-                    let c = self.trace(&r, depth + 1, max_depth, counts, log.as_deref_mut());
-                    colour = add(colour, scale(c, kr));
-                }
+                    },
+                );
+                let c = self.trace(&r, depth + 1, max_depth, counts, rec);
+                colour = add(colour, scale(c, kr));
             }
             if let (Some(td), true) = (refracted, kt > 0.0) {
                 counts.refracted += 1;
@@ -467,28 +468,18 @@ impl Scene {
                     origin: offset(hit.point, -n),
                     direction: td,
                 };
-                if let Some(l) = log.as_deref_mut() {
-                    l.step(
-                        depth + 1,
-                        format!("refracted ray, weight {}", num(kt)),
-                        "T = η D + (η cos θᵢ − cos θₜ) N",
-                        Value::Numbers(td.to_array().to_vec()),
-                        "",
-                    );
-                }
-                let c = self.trace(&r, depth + 1, max_depth, counts, log.as_deref_mut());
+                rec.record(
+                    depth + 1,
+                    Event::Refracted {
+                        weight: kt,
+                        direction: td,
+                    },
+                );
+                let c = self.trace(&r, depth + 1, max_depth, counts, rec);
                 colour = add(colour, scale(c, kt));
             }
         }
-        if let Some(l) = log {
-            l.step(
-                depth,
-                format!("colour returned at depth {depth}"),
-                "",
-                rgb(colour),
-                "",
-            );
-        }
+        rec.record(depth, Event::Returned { colour });
         colour
     }
 
@@ -502,7 +493,7 @@ impl Scene {
         counts: &mut RayCounts,
     ) -> [f64; 3] {
         counts.primary += 1;
-        self.trace(&rays.ray(px, py), 0, max_depth, counts, None)
+        self.trace(&rays.ray(px, py), 0, max_depth, counts, &mut ())
     }
 
     fn pixel(
@@ -574,78 +565,5 @@ impl Scene {
             total.add(&counts);
         }
         Ok((image, total))
-    }
-
-    /// The ray tree of pixel (x, y) — its centre ray — as the steps of a solution: every hit,
-    /// its normal, each light's diffuse and specular terms or its shadow, the Fresnel weights,
-    /// and the colour returned at each level. The last answer is the pixel's colour, equal to
-    /// the rendered pixel with one sample per pixel. Errors: a pixel outside the image.
-    ///
-    /// ```
-    /// use luz::trace::scene::SceneSpec;
-    /// use luz::solver::exercise::Lang;
-    /// let spec = SceneSpec::from_json(r#"{ "camera": { "position": [0,0,5], "look_at": [0,0,0],
-    ///   "up": [0,1,0], "vfov": 45, "width": 8, "height": 8 },
-    ///   "materials": { "m": { "color": 1.0, "kd": 1.0 } }, "lights": [],
-    ///   "objects": [ { "type": "sphere", "center": [0,0,0], "radius": 1, "material": "m" } ] }"#)?;
-    /// let s = spec.build()?.explain(4, 4, None, Lang::En)?;
-    /// assert!(s.steps.iter().any(|st| st.text.contains("hit sphere 0")));
-    /// # Ok::<(), luz::Error>(())
-    /// ```
-    pub fn explain(
-        &self,
-        x: usize,
-        y: usize,
-        max_depth: Option<usize>,
-        lang: Lang,
-    ) -> Result<Solution> {
-        if x >= self.camera.width || y >= self.camera.height {
-            return Err(crate::Error::Invalid {
-                location: format!("--explain {x},{y}"),
-                problem: format!(
-                    "is outside the {} × {} image",
-                    self.camera.width, self.camera.height
-                ),
-            });
-        }
-        let mut work = Work::new(lang);
-        let ray = self.camera.ray(x as f64 + 0.5, y as f64 + 0.5);
-        work.step(
-            work.t(
-                "The primary ray through the pixel's centre:",
-                "O raio primário pelo centro do pixel:",
-            ),
-            "D = normalise(forward + s_x right + s_y up)",
-            "",
-            format!("O = {}", vector(&ray.origin.to_array())),
-            Value::Numbers(ray.direction.to_array().to_vec()),
-            "",
-        );
-        let mut counts = RayCounts::default();
-        let colour = {
-            let mut log = Log { work: &mut work };
-            self.trace(
-                &ray,
-                0,
-                max_depth.unwrap_or(self.max_depth),
-                &mut counts,
-                Some(&mut log),
-            )
-        };
-        work.answer(
-            &work.t("pixel colour (linear RGB)", "cor do pixel (RGB linear)"),
-            rgb(colour),
-            "",
-        );
-        work.answer(
-            &work.t("rays cast", "raios lançados"),
-            Value::Number(counts.total() as f64 + 1.0),
-            "",
-        );
-        let title = format!(
-            "{} ({x}, {y})",
-            work.t("The ray tree of pixel", "A árvore de raios do pixel")
-        );
-        Ok(work.finish(&format!("pixel {x},{y}"), title.clone(), title))
     }
 }

@@ -1,0 +1,1 @@
+//! The library's errors in the user's language.

@@ -1,0 +1,112 @@
+//! What a step or an answer holds: a number, a vector, several labelled points, a matrix,
+//! words, or nothing. Each output format prints each kind as such (see [`super::render`]).
+
+use super::lang::Lang;
+use serde::Serialize;
+
+/// A point or vector with its name, one of the members of [`Value::Points`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Labelled {
+    /// Its name as the solution writes it (`P₁`, `N₂`).
+    pub label: String,
+    /// Its components (or the numbers it stands for).
+    pub value: Vec<f64>,
+}
+
+/// A step's or an answer's value. In JSON (untagged): a number, an array of numbers, an array
+/// of `{ "label", "value" }` objects, an array of rows, a string, or null.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum Value {
+    /// A number.
+    Number(f64),
+    /// One point, vector or colour.
+    Vector(Vec<f64>),
+    /// Several named points or vectors, printed one per line.
+    Points(Vec<Labelled>),
+    /// A matrix, row by row (every row of the same length).
+    Matrix(Vec<Vec<f64>>),
+    /// Words.
+    Text(String),
+    /// No value (JSON null).
+    None,
+}
+
+impl Value {
+    /// `true` if every number in it is finite.
+    ///
+    /// ```
+    /// use luz::report::Value;
+    /// assert!(Value::Vector(vec![1.0, 2.0]).is_finite());
+    /// assert!(!Value::Number(f64::NAN).is_finite());
+    /// assert!(!Value::Matrix(vec![vec![1.0], vec![f64::INFINITY]]).is_finite());
+    /// ```
+    #[must_use]
+    pub fn is_finite(&self) -> bool {
+        self.numbers().all(f64::is_finite)
+    }
+
+    /// Every number it holds, in order.
+    fn numbers(&self) -> Box<dyn Iterator<Item = f64> + '_> {
+        match self {
+            Value::Number(x) => Box::new(std::iter::once(*x)),
+            Value::Vector(v) => Box::new(v.iter().copied()),
+            Value::Points(p) => Box::new(p.iter().flat_map(|l| l.value.iter().copied())),
+            Value::Matrix(m) => Box::new(m.iter().flat_map(|r| r.iter().copied())),
+            Value::Text(_) | Value::None => Box::new(std::iter::empty()),
+        }
+    }
+
+    /// Named points, from pairs: `Value::points([("P₁", a), ("P₂", b)])`.
+    ///
+    /// ```
+    /// use luz::report::Value;
+    /// let v = Value::points([("t₁", vec![1.0]), ("t₂", vec![2.0])]);
+    /// assert!(matches!(v, Value::Points(ref p) if p[1].label == "t₂"));
+    /// ```
+    #[must_use]
+    pub fn points<S: Into<String>>(pairs: impl IntoIterator<Item = (S, Vec<f64>)>) -> Value {
+        Value::Points(
+            pairs
+                .into_iter()
+                .map(|(label, value)| Labelled {
+                    label: label.into(),
+                    value,
+                })
+                .collect(),
+        )
+    }
+
+    /// The value on one line, as text: numbers with [`Lang::num`], vectors with
+    /// [`Lang::vector`], points as `P₁ = (…), P₂ = (…)` (`;` between them in Portuguese), a
+    /// matrix as its rows in brackets. The renderers lay points and matrices out on several
+    /// lines instead, where the format allows.
+    ///
+    /// ```
+    /// use luz::report::{Lang, Value};
+    /// assert_eq!(Value::Vector(vec![0.5, 1.0]).inline(Lang::Pt), "(0,5; 1)");
+    /// let m = Value::Matrix(vec![vec![1.0, 0.0], vec![0.0, 1.0]]);
+    /// assert_eq!(m.inline(Lang::En), "[(1, 0), (0, 1)]");
+    /// ```
+    #[must_use]
+    pub fn inline(&self, lang: Lang) -> String {
+        match self {
+            Value::Number(x) => lang.num(*x),
+            Value::Vector(v) => lang.vector(v),
+            Value::Points(p) => p
+                .iter()
+                .map(|l| format!("{} = {}", l.label, lang.vector(&l.value)))
+                .collect::<Vec<_>>()
+                .join(lang.pick(", ", "; ")),
+            Value::Matrix(m) => format!(
+                "[{}]",
+                m.iter()
+                    .map(|r| lang.vector(r))
+                    .collect::<Vec<_>>()
+                    .join(lang.list_separator())
+            ),
+            Value::Text(t) => t.clone(),
+            Value::None => String::new(),
+        }
+    }
+}
