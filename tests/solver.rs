@@ -29,9 +29,12 @@ fn number(s: &Solution, k: usize) -> f64 {
     }
 }
 
+/// Every number of a vector, points or matrix answer, in order.
 fn numbers(s: &Solution, k: usize) -> Vec<f64> {
     match &s.answers[k].value {
         Value::Vector(v) => v.clone(),
+        Value::Points(p) => p.iter().flat_map(|l| l.value.clone()).collect(),
+        Value::Matrix(m) => m.concat(),
         v => panic!("answer {k} of {} is {v:?}", s.id),
     }
 }
@@ -95,9 +98,12 @@ fn optics_exercises() {
     // 6.7: polished A = 1 − 0.04; rough A = 1 − R(45°)², R(45°) = 0.05023991101223594 (mpmath).
     let s = solved("6.7");
     assert!(text(&s, 0).contains("less polished"));
-    let a = numbers(&s, 2);
-    assert_abs_diff_eq!(a[0], 0.96, epsilon = 1e-15);
-    assert_abs_diff_eq!(a[1], 1.0 - 0.05023991101223594f64.powi(2), epsilon = 1e-15);
+    assert_abs_diff_eq!(number(&s, 2), 0.96, epsilon = 1e-15);
+    assert_abs_diff_eq!(
+        number(&s, 3),
+        1.0 - 0.05023991101223594f64.powi(2),
+        epsilon = 1e-15
+    );
 }
 
 #[test]
@@ -234,6 +240,7 @@ fn every_exercise_solves_in_both_languages_and_all_formats() {
                 "id",
                 "title",
                 "statement",
+                "givens",
                 "assumptions",
                 "steps",
                 "answers",
@@ -249,7 +256,7 @@ fn every_exercise_solves_in_both_languages_and_all_formats() {
     }
     // The Portuguese key is in Portuguese.
     let pt = solve(&builtin("6.19").unwrap(), Lang::Pt).unwrap();
-    assert!(pt.steps[0].text.starts_with("Dados"));
+    assert!(pt.givens[0].meaning.starts_with("origem"), "{:?}", pt.givens[0]);
     assert_eq!(pt.answers[0].value, Value::Text("sim".into()));
 }
 

@@ -284,14 +284,17 @@ fn split_commands(text: &str) -> Vec<(bool, &str)> {
             .find(|c: char| !(c.is_ascii_lowercase() || c == '-'))
             .unwrap_or(after.len());
         let mut end = i + 2 + flag_end;
-        let tail = &rest[end..];
-        if let Some(arg) = tail.strip_prefix(' ') {
+        // Its NAME=VALUE arguments: `--set kd=…, ks=…` is one command.
+        let mut lead = " ";
+        while let Some(arg) = rest[end..].strip_prefix(lead) {
             let arg_end = arg
                 .find(|c: char| c.is_whitespace() || c == ',' || c == ')' || c == ';')
                 .unwrap_or(arg.len());
-            if arg[..arg_end].contains('=') {
-                end += 1 + arg_end;
+            if !arg[..arg_end].contains('=') {
+                break;
             }
+            end += lead.len() + arg_end;
+            lead = ", ";
         }
         let cmd = rest[i..end].trim_end_matches(['.', ':']);
         parts.push((false, &rest[..i]));

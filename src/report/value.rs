@@ -77,6 +77,19 @@ impl Value {
         )
     }
 
+    /// A 4 × 4 matrix, row by row.
+    ///
+    /// ```
+    /// use luz::report::Value;
+    /// let Value::Matrix(m) = Value::matrix4(glam::DMat4::from_scale(glam::DVec3::splat(2.0))) else { panic!() };
+    /// assert_eq!(m[0], vec![2.0, 0.0, 0.0, 0.0]);
+    /// assert_eq!(m[3], vec![0.0, 0.0, 0.0, 1.0]);
+    /// ```
+    #[must_use]
+    pub fn matrix4(m: glam::DMat4) -> Value {
+        Value::Matrix((0..4).map(|r| m.row(r).to_array().to_vec()).collect())
+    }
+
     /// The value on one line, as text: numbers with [`Lang::num`], vectors with
     /// [`Lang::vector`], points as `P₁ = (…), P₂ = (…)` (`;` between them in Portuguese), a
     /// matrix as its rows in brackets. The renderers lay points and matrices out on several

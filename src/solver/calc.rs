@@ -613,21 +613,18 @@ fn fresnel(i: &Inputs, w: &mut Work) -> Result<()> {
     }
     w.push(Step::new(w.t("Reflectances for s and p polarisation:", "Refletâncias para as polarizações s e p:"))
 .math("R_s = ((n₁cos θᵢ − n₂cos θₜ)/(n₁cos θᵢ + n₂cos θₜ))², R_p = ((n₂cos θᵢ − n₁cos θₜ)/(n₂cos θᵢ + n₁cos θₜ))²", r"R_s = \left(\frac{n_1\cos\theta_i - n_2\cos\theta_t}{n_1\cos\theta_i + n_2\cos\theta_t}\right)^2,\ R_p = \left(\frac{n_2\cos\theta_i - n_1\cos\theta_t}{n_2\cos\theta_i + n_1\cos\theta_t}\right)^2")
-.value(Value::Vector(vec![f.reflectance_s, f.reflectance_p]), ""));
+.value(Value::points([("R_s", vec![f.reflectance_s]), ("R_p", vec![f.reflectance_p])]), ""));
     w.push(Step::new(w.t(
             "Unpolarised reflectance and transmittance:",
             "Refletância e transmitância não polarizadas:",
         ))
 .math("R = (R_s + R_p)/2, T = 1 − R", r"R = \frac{R_s + R_p}{2},\quad T = 1 - R")
 .with(format!("({} + {})/2", w.num(f.reflectance_s), w.num(f.reflectance_p)))
-.value(Value::Vector(vec![f.reflectance, f.transmittance]), ""));
+.value(Value::points([("R", vec![f.reflectance]), ("T", vec![f.transmittance])]), ""));
     w.answer("R", Value::Number(f.reflectance), "");
     w.answer("T", Value::Number(f.transmittance), "");
-    w.answer(
-        "R_s, R_p",
-        Value::Vector(vec![f.reflectance_s, f.reflectance_p]),
-        "",
-    );
+    w.answer("R_s", Value::Number(f.reflectance_s), "");
+    w.answer("R_p", Value::Number(f.reflectance_p), "");
     Ok(())
 }
 
@@ -776,11 +773,9 @@ fn local_model(i: &Inputs, w: &mut Work, blinn: bool) -> Result<()> {
         ))
 .value(Value::Number(res.total), ""));
     w.answer("I", Value::Number(res.total), "");
-    w.answer(
-        &w.t("ambient, diffuse, specular", "ambiente, difuso, especular"),
-        Value::Vector(vec![res.ambient, c.diffuse, c.specular]),
-        "",
-    );
+    w.answer(&w.t("ambient", "ambiente"), Value::Number(res.ambient), "");
+    w.answer(&w.t("diffuse", "difusa"), Value::Number(c.diffuse), "");
+    w.answer(&w.t("specular", "especular"), Value::Number(c.specular), "");
     Ok(())
 }
 
@@ -862,7 +857,7 @@ fn sphere_hit(i: &Inputs, w: &mut Work) -> Result<()> {
         Some(r) => {
             w.push(Step::new(w.t("Both roots of the line:", "As duas raízes da reta:"))
 .math(formula, tex)
-.value(Value::Vector(vec![r.near, r.far]), ""));
+.value(Value::points([("t₁", vec![r.near]), ("t₂", vec![r.far])]), ""));
             match r.nearest_after(0.0) {
                 Some(t) => {
                     w.answer("t", Value::Number(t), "");
@@ -910,13 +905,12 @@ fn quadric_hit(i: &Inputs, w: &mut Work) -> Result<()> {
         }
     };
     let m = quadric.matrix();
-    let rows: Vec<f64> = (0..4).flat_map(|r| m.row(r).to_array()).collect();
     w.push(Step::new(w.t(
-            "The quadric's matrix, row by row:",
-            "A matriz da quádrica, linha por linha:",
+            "The quadric's matrix:",
+            "A matriz da quádrica:",
         ))
 .math("Q", "Q")
-.value(Value::Vector(rows), ""));
+.value(Value::matrix4(m), ""));
     let r = quadric.roots(&ray);
     w.push(Step::new(w.t(
             "Along the ray, (P + tD)ᵀQ(P + tD) = a t² + 2b t + c with P = (P_s, 1), D = (d, 0):",

@@ -10,6 +10,23 @@ use crate::intersect::triangle::watertight;
 use crate::shading::{ScanOrder, barycentric, gouraud, gouraud_scanline};
 use glam::{DVec2, DVec3};
 
+/// The labels of Exercise 6.21's two interpolation orders.
+fn rows_label(w: &Work) -> String {
+    w.t("I_rows(p)", "I_linhas(p)")
+}
+
+fn columns_label(w: &Work) -> String {
+    w.t("I_columns(p)", "I_colunas(p)")
+}
+
+fn rows_columns(w: &Work) -> &'static str {
+    w.lang.pick("I_rows(p), I_columns(p)", "I_linhas(p), I_colunas(p)")
+}
+
+fn rows_columns_tex(w: &Work) -> &'static str {
+    w.lang.pick(r"I_{rows}(p),\ I_{columns}(p)", r"I_{linhas}(p),\ I_{colunas}(p)")
+}
+
 fn v3(v: DVec3) -> Value {
     Value::Vector(v.to_array().to_vec())
 }
@@ -265,7 +282,7 @@ pub(crate) fn ex_6_20(i: &Inputs, w: &mut Work) -> Result<()> {
         ))
 .math("a = d·d,  b = f·d,  c = f·f − r²", r"a = \vec d\cdot\vec d,\quad b = f\cdot\vec d,\quad c = f\cdot f - r^2")
 .with(format!("f = {}", w.vec3(f)))
-.value(Value::Vector(vec![a, b, c]), ""));
+.value(Value::points([("a", vec![a]), ("b", vec![b]), ("c", vec![c])]), ""));
     if c < 0.0 {
         w.inconsistency(format!(
             "{} |P_s − C| = {} < r = {}: {}",
@@ -317,7 +334,7 @@ pub(crate) fn ex_6_20(i: &Inputs, w: &mut Work) -> Result<()> {
             w.numc(c),
             w.num(a)
         ))
-.value(Value::Vector(vec![roots.near, roots.far]), ""));
+.value(Value::points([("t₁", vec![roots.near]), ("t₂", vec![roots.far])]), ""));
     let (p_near, p_far) = (ray.at(roots.near), ray.at(roots.far));
     w.push(Step::new(w.t(
             "The two points of the line on the sphere:",
@@ -325,7 +342,7 @@ pub(crate) fn ex_6_20(i: &Inputs, w: &mut Work) -> Result<()> {
         ))
 .math("P = P_s + t d", r"P = P_s + t\,\vec d")
 .with(format!("{} + t · {}", w.vec3(ray.origin), w.vec3(ray.direction)))
-.value(Value::Vector([p_near.to_array(), p_far.to_array()].concat()), ""));
+.value(Value::points([("P₁", p_near.to_array().to_vec()), ("P₂", p_far.to_array().to_vec())]), ""));
     let check = [
         (p_near - sphere.center()).length(),
         (p_far - sphere.center()).length(),
@@ -335,7 +352,7 @@ pub(crate) fn ex_6_20(i: &Inputs, w: &mut Work) -> Result<()> {
             "Verificação: ambos estão à distância r do centro.",
         ))
 .math("|P − C|", r"|P - C|")
-.value(Value::Vector(check.to_vec()), ""));
+.value(Value::points([("|P₁ − C|", vec![check[0]]), ("|P₂ − C|", vec![check[1]])]), ""));
     match sphere.intersect(&ray, 0.0, SphereMethod::Robust) {
         Some(h) => {
             w.answer(
@@ -411,8 +428,8 @@ pub(crate) fn ex_6_21(i: &Inputs, w: &mut Work) -> Result<()> {
                 "linhas primeiro, depois colunas primeiro."
             )
         ))
-.math("I_rows(p), I_columns(p)", r"I_{rows}(p),\ I_{columns}(p)")
-.value(Value::Vector(vec![qr, qc]), ""));
+.math(rows_columns(w), rows_columns_tex(w))
+.value(Value::points([(rows_label(w), vec![qr]), (columns_label(w), vec![qc])]), ""));
     let tr = gouraud_scanline(&tri, &tv, p, ScanOrder::Rows)?;
     let tc = gouraud_scanline(&tri, &tv, p, ScanOrder::Columns)?;
     let l = barycentric(
@@ -430,8 +447,8 @@ pub(crate) fn ex_6_21(i: &Inputs, w: &mut Work) -> Result<()> {
             ),
             w.vector(&l.to_array())
         ))
-.math("I_rows(p), I_columns(p), Σ λᵢ Iᵢ", r"I_{rows}(p),\ I_{columns}(p),\ \textstyle\sum\lambda_i I_i")
-.value(Value::Vector(vec![tr, tc, tb]), ""));
+.math(&format!("{}, Σ λᵢ Iᵢ", rows_columns(w)), &format!(r"{},\ \textstyle\sum\lambda_i I_i", rows_columns_tex(w)))
+.value(Value::points([(rows_label(w), vec![tr]), (columns_label(w), vec![tc]), ("Σ λᵢ Iᵢ".to_string(), vec![tb])]), ""));
     w.answer(
         &w.t("reason", "razão"),
         Value::Text(w.t(
@@ -445,7 +462,7 @@ pub(crate) fn ex_6_21(i: &Inputs, w: &mut Work) -> Result<()> {
             "quadrilateral: rows, columns",
             "quadrilátero: linhas, colunas",
         ),
-        Value::Vector(vec![qr, qc]),
+        Value::points([(rows_label(w), vec![qr]), (columns_label(w), vec![qc])]),
         "",
     );
     w.answer(
@@ -453,7 +470,7 @@ pub(crate) fn ex_6_21(i: &Inputs, w: &mut Work) -> Result<()> {
             "triangle: rows, columns, barycentric",
             "triângulo: linhas, colunas, baricêntrico",
         ),
-        Value::Vector(vec![tr, tc, tb]),
+        Value::points([(rows_label(w), vec![tr]), (columns_label(w), vec![tc]), ("Σ λᵢ Iᵢ".to_string(), vec![tb])]),
         "",
     );
     Ok(())

@@ -79,8 +79,7 @@ pub(crate) fn ex_6_15(i: &Inputs, w: &mut Work) -> Result<()> {
     );
     w.push(Step::new(format!("{} N = {}:", w.t("The real deltas of a hemicube of resolution", "Os fatores reais de um semicubo de resolução"), n))
 .math("ΔF_top = ΔA/(π(x² + y² + 1)²), ΔF_side = z ΔA/(π(y² + z² + 1)²)", r"\Delta F_{top} = \frac{\Delta A}{\pi(x^2+y^2+1)^2},\quad \Delta F_{side} = \frac{z\,\Delta A}{\pi(y^2+z^2+1)^2}")
-.with(w.t("top centre, top corner, side bottom cell", "centro do topo, canto do topo, célula inferior lateral"))
-.value(Value::Vector(vec![centre, corner, side]), ""));
+.value(Value::points([(w.t("top centre", "centro do topo"), vec![centre]), (w.t("top corner", "canto do topo"), vec![corner]), (w.t("side, bottom cell", "lateral, célula inferior"), vec![side])]), ""));
     w.push(Step::new(w.t(
             "Their sum over the whole hemicube (it tends to 1 as N grows):",
             "Sua soma sobre o semicubo inteiro (tende a 1 quando N cresce):",
@@ -152,7 +151,7 @@ pub(crate) fn ex_6_22(i: &Inputs, w: &mut Work) -> Result<()> {
 .math("(x_M w, y_M w, z_M w, w)ᵀ = M (x_I, y_I, z_I, 1)ᵀ", r"\begin{pmatrix}x_M w\\ y_M w\\ z_M w\\ w\end{pmatrix} = M\begin{pmatrix}x_I\\ y_I\\ z_I\\ 1\end{pmatrix}"));
     if i.assumed("eye") {
         w.assume(format!(
-            "{} {}, {}° {} {} × {}; {} {}, {}° {} {} × {}; near = {}, far = {} (--set eye=…, light=…, …).",
+            "{} {}, {}° {} {} × {}; {} {}, {}° {} {} × {}; near = {}{sep}far = {} (--set eye=…, light=…, …).",
             w.t("the statement gives no cameras; for a worked pixel: the eye at", "o enunciado não dá câmeras; para um pixel de exemplo: o observador em"),
             w.vector(&eye.position.to_array()),
             w.num(eye.vfov),
@@ -167,16 +166,16 @@ pub(crate) fn ex_6_22(i: &Inputs, w: &mut Work) -> Result<()> {
             mh,
             w.num(near),
             w.num(far),
+            sep = w.lang.list_separator(),
         ));
     }
     let m = image_to_shadow_map(&eye, &light, near, far);
-    let rows: Vec<f64> = (0..4).flat_map(|r| m.row(r).to_array()).collect();
     w.push(Step::new(w.t(
-            "The composite matrix, row by row:",
-            "A matriz composta, linha por linha:",
+            "The composite matrix:",
+            "A matriz composta:",
         ))
 .math("M", "M")
-.value(Value::Vector(rows.clone()), ""));
+.value(Value::matrix4(m), ""));
     // The worked pixel: where the eye sees the given point.
     let world = i.vec3("point");
     let to_eye = eye.viewport() * eye.projection(near, far) * eye.view();
@@ -215,7 +214,7 @@ pub(crate) fn ex_6_22(i: &Inputs, w: &mut Work) -> Result<()> {
         Value::Text("p_M = W_L P_L V_L V_E⁻¹ P_E⁻¹ W_E⁻¹ p_I (÷ w)".into()),
         "",
     );
-    w.answer("M", Value::Vector(rows), "");
+    w.answer("M", Value::matrix4(m), "");
     w.answer("p_I", Value::Vector(pi.to_array().to_vec()), "");
     w.answer("p_M", Value::Vector(pm.to_array().to_vec()), "");
     Ok(())

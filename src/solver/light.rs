@@ -7,6 +7,14 @@ use crate::optics::{self, Refraction};
 use crate::photometry;
 use std::f64::consts::{FRAC_PI_2, PI};
 
+/// The names of Exercise 6.7's two absorptions.
+fn absorption_labels(w: &Work) -> (String, String) {
+    (
+        w.t("A_polished", "A_polida"),
+        w.t("A_rough", "A_rugosa"),
+    )
+}
+
 pub(crate) const SPECS_6_1: &[Spec] = &[spec("I", Kind::Number)];
 
 pub(crate) fn ex_6_1(i: &Inputs, w: &mut Work) -> Result<()> {
@@ -20,7 +28,7 @@ pub(crate) fn ex_6_1(i: &Inputs, w: &mut Work) -> Result<()> {
             "Uma fonte isotrópica envia seu fluxo por toda a esfera de direções.",
         ))
 .math("ω = 4π", r"\omega = 4\pi")
-.with("4 · 3.14159")
+.with(format!("4 · {}", w.num(PI)))
 .value(Value::Number(photometry::SPHERE_SOLID_ANGLE), "sr"));
     let phi = photometry::isotropic_flux(intensity)?;
     w.push(Step::new(w.t(
@@ -308,7 +316,7 @@ pub(crate) fn ex_6_7(i: &Inputs, w: &mut Work) -> Result<()> {
         ))
 .math("A_polished = 1 − R, A_rough = 1 − R_rough", r"A_{pol} = 1 - R,\quad A_{rough} = 1 - R_{rough}")
 .with(format!("1 − {} ; 1 − {}", w.num(r0), w.num(rough)))
-.value(Value::Vector(vec![1.0 - r0, 1.0 - rough]), ""));
+.value(Value::points([(absorption_labels(w).0, vec![1.0 - r0]), (absorption_labels(w).1, vec![1.0 - rough])]), ""));
     w.note(w.t(
         "Kirchhoff's law (Observation 6.4): in thermal equilibrium a surface emits, at each wavelength and direction, as much as it absorbs (emissivity = absorptivity). So the one that absorbs more also emits more.",
         "Lei de Kirchhoff (Observação 6.4): em equilíbrio térmico uma superfície emite, em cada comprimento de onda e direção, tanto quanto absorve (emissividade = absortividade). Logo a que absorve mais também emite mais.",
@@ -323,11 +331,9 @@ pub(crate) fn ex_6_7(i: &Inputs, w: &mut Work) -> Result<()> {
         "",
     );
     w.answer(&w.t("emits more", "emite mais"), Value::Text(rougher), "");
-    w.answer(
-        "A_polished, A_rough",
-        Value::Vector(vec![1.0 - r0, 1.0 - rough]),
-        "",
-    );
+    let (polished, rough_label) = absorption_labels(w);
+    w.answer(&polished, Value::Number(1.0 - r0), "");
+    w.answer(&rough_label, Value::Number(1.0 - rough), "");
     Ok(())
 }
 
@@ -359,7 +365,7 @@ pub(crate) fn ex_6_8(i: &Inputs, w: &mut Work) -> Result<()> {
         ))
 .math("E₁ = I₁/x², E₂ = I₂/(D − x)²", r"E_1 = \frac{I_1}{x^2},\quad E_2 = \frac{I_2}{(D-x)^2}")
 .with(format!("{}/{}² ; {}/{}²", w.num(i1), w.num(x), w.num(i2), w.num(d - x)))
-.value(Value::Vector(vec![e1, e2]), "lux"));
+.value(Value::points([("E₁", vec![e1]), ("E₂", vec![e2])]), "lux"));
     w.note(w.t(
         "The other root of the quadratic, x = D√I₁/(√I₁ − √I₂), lies outside the segment: there both sources light the same face, so it does not answer the question.",
         "A outra raiz da quadrática, x = D√I₁/(√I₁ − √I₂), fica fora do segmento: lá as duas fontes iluminam a mesma face, então não responde à pergunta.",

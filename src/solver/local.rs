@@ -39,8 +39,8 @@ pub(crate) fn ex_6_10(i: &Inputs, w: &mut Work) -> Result<()> {
 .value(v3(r), ""));
     w.push(Step::new(w.t("Same angle with N (N·R = N·L), unit length, and in the plane of N and L ((N × L)·R = 0):", "Mesmo ângulo com N (N·R = N·L), comprimento unitário, e no plano de N e L ((N × L)·R = 0):"))
 .math("(N·R, N·L, |R|, (N × L)·R)", r"(N\cdot R,\ N\cdot L,\ |R|,\ (N\times L)\cdot R)")
-.value(Value::Vector(vec![n.dot(r), n.dot(l), r.length(), n.cross(l).dot(r)]), ""));
-    w.answer("R", Value::Text("R = 2N(N·L) − L".into()), "");
+.value(Value::points([("N·R", vec![n.dot(r)]), ("N·L", vec![n.dot(l)]), ("|R|", vec![r.length()]), ("(N × L)·R", vec![n.cross(l).dot(r)])]), ""));
+    w.answer("R", Value::Text("2N(N·L) − L".into()), "");
     w.answer(
         &w.t("R for the given N, L", "R para os N, L dados"),
         v3(r),
@@ -135,18 +135,20 @@ fn phong_cases(i: &Inputs, w: &mut Work, attenuation: Option<(f64, f64)>) -> Res
         || i.assumed("ka")
     {
         w.assume(format!(
-            "{} k_d = {} {} (--set kd_lambert=…); {} k_d = {}, k_s = {} (Observation 6.8: k_d + k_s = 1; --set kd=…, ks=…), n = {} {} n = {} {} (--set n_broad=…, n_sharp=…); k_a = {} (--set ka=…).",
+            "{} k_d = {} {} (--set kd_lambert=…); {} k_d = {}{sep}k_s = {} ({} 6.8: k_d + k_s = 1; --set kd=…, ks=…){sep}n = {} {} n = {} {} (--set n_broad=…, n_sharp=…); k_a = {} (--set ka=…).",
             w.t("the statement gives no coefficients. Case 1, a perfect Lambertian surface, reflects all the light diffusely:", "o enunciado não dá coeficientes. Caso 1, uma superfície lambertiana perfeita, reflete toda a luz difusamente:"),
             w.num(kd_l),
             w.t("and k_s = 0", "e k_s = 0"),
             w.t("cases 2 and 3:", "casos 2 e 3:"),
             w.num(kd),
             w.num(ks),
+            w.t("Observation", "Observação"),
             w.num(nb),
             w.t("for the broad highlights and", "para os brilhos extensos e"),
             w.num(ns),
             w.t("for the small sharp ones", "para os bem limitados"),
             w.num(ka),
+            sep = w.lang.list_separator(),
         ));
     }
     let f_at = match attenuation {
@@ -184,10 +186,11 @@ fn phong_cases(i: &Inputs, w: &mut Work, attenuation: Option<(f64, f64)>) -> Res
         let res = local::phong_model(m, 0.0, &light, n, v)?;
         let c = &res.lights[0];
         w.push(Step::new(format!(
-                "{name} (Eq. 6.3): k_d = {}, k_s = {}, n = {}.",
+                "{name} (Eq. 6.3): k_d = {}{sep}k_s = {}{sep}n = {}.",
                 w.num(m.kd),
                 w.num(m.ks),
-                w.num(m.exponent)
+                w.num(m.exponent),
+                sep = w.lang.list_separator()
             ))
 .math(&format!("I_P = k_a I_A + {fat}I (k_d N·L + k_s (R·V)ⁿ)"), &format!(r"I_P = k_a I_A + {fat_tex}I\,\bigl(k_d\,N\cdot L + k_s\,(R\cdot V)^n\bigr)"))
 .with(format!(
@@ -285,7 +288,7 @@ pub(crate) fn ex_6_13(i: &Inputs, w: &mut Work) -> Result<()> {
             w.num(a1.to_degrees()),
             w.num(2.0 * b1.to_degrees())
         ))
-.value(Value::Vector(vec![a1.to_degrees(), 2.0 * b1.to_degrees()]), "°"));
+.value(Value::points([("α", vec![a1.to_degrees()]), ("2β", vec![2.0 * b1.to_degrees()])]), "°"));
     let (a2, b2, r2, h2) = angles(n, l, i.vec3("V_skew"))?;
     w.push(Step::new(format!(
             "{} V = {}: R = {}, H = {}.",
@@ -300,7 +303,7 @@ pub(crate) fn ex_6_13(i: &Inputs, w: &mut Work) -> Result<()> {
             w.num(a2.to_degrees()),
             w.num(2.0 * b2.to_degrees())
         ))
-.value(Value::Vector(vec![a2.to_degrees(), 2.0 * b2.to_degrees()]), "°"));
+.value(Value::points([("α", vec![a2.to_degrees()]), ("2β", vec![2.0 * b2.to_degrees()])]), "°"));
     w.note(w.t(
         "Out of the plane, the angle between R and V and the angle between N and H are measured in different planes, and the equality fails; it holds only approximately for small angles.",
         "Fora do plano, o ângulo entre R e V e o ângulo entre N e H são medidos em planos diferentes, e a igualdade falha; vale só aproximadamente para ângulos pequenos.",
@@ -319,8 +322,8 @@ pub(crate) fn ex_6_13(i: &Inputs, w: &mut Work) -> Result<()> {
         "",
     );
     w.answer(
-        "α, 2β (skew)",
-        Value::Vector(vec![a2.to_degrees(), 2.0 * b2.to_degrees()]),
+        &w.t("α, 2β (not coplanar)", "α, 2β (não coplanares)"),
+        Value::points([("α", vec![a2.to_degrees()]), ("2β", vec![2.0 * b2.to_degrees()])]),
         "°",
     );
     Ok(())
@@ -365,14 +368,14 @@ pub(crate) fn ex_6_14(i: &Inputs, w: &mut Work) -> Result<()> {
     );
     w.push(Step::new(w.t("R depends on N, so Eq. 6.3 must rebuild it at every point; for two normals N₁, N₂ of the same surface:", "R depende de N, então a Eq. 6.3 precisa reconstruí-lo em cada ponto; para duas normais N₁, N₂ da mesma superfície:"))
 .math("R₁ = 2N₁(N₁·L) − L,  R₂ = 2N₂(N₂·L) − L", r"R_1 = 2N_1(N_1\cdot L) - L,\quad R_2 = 2N_2(N_2\cdot L) - L")
-.with(format!("N₁ = {}, N₂ = {}", w.vec3(n1), w.vec3(n2)))
-.value(Value::Vector([r1.to_array(), r2.to_array()].concat()), ""));
+.with(format!("N₁ = {}{}N₂ = {}", w.vec3(n1), w.lang.pick(", ", "; "), w.vec3(n2)))
+.value(Value::points([("R₁", r1.to_array().to_vec()), ("R₂", r2.to_array().to_vec())]), ""));
     // Operation counts per point for the specular term; N·L is shared with the diffuse term.
     let (phong_mul, phong_add) = (7.0, 5.0);
     let (blinn_mul, blinn_add) = (3.0, 2.0);
     w.push(Step::new(w.t("Specular cost per point (N·L is already there for the diffuse term). Phong: 2(N·L) 1 ×, times N 3 ×, minus L 3 +, then R·V 3 × and 2 +. Blinn: N·H, 3 × and 2 +.", "Custo especular por ponto (N·L já existe para o termo difuso). Phong: 2(N·L) 1 ×, vezes N 3 ×, menos L 3 +, depois R·V 3 × e 2 +. Blinn: N·H, 3 × e 2 +."))
 .math("Phong: 7 × + 5 +;  Blinn: 3 × + 2 +", r"\text{Phong: } 7\times + 5+;\quad \text{Blinn: } 3\times + 2+")
-.value(Value::Vector(vec![phong_mul, phong_add, blinn_mul, blinn_add]), ""));
+.value(Value::points([("Phong (×, +)", vec![phong_mul, phong_add]), ("Blinn (×, +)", vec![blinn_mul, blinn_add])]), ""));
     let saved = (phong_mul + phong_add - blinn_mul - blinn_add) * points;
     w.push(Step::new(format!(
             "{} {} {}",
