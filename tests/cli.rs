@@ -176,7 +176,7 @@ fn calc_formulas() {
         "center=0,0,0",
         "radius=1",
     ]);
-    assert!(miss.contains("miss"));
+    assert!(miss.contains("no: the ray passes by the sphere"), "{miss}");
 }
 
 #[test]

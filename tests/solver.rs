@@ -256,7 +256,11 @@ fn every_exercise_solves_in_both_languages_and_all_formats() {
     }
     // The Portuguese key is in Portuguese.
     let pt = solve(&builtin("6.19").unwrap(), Lang::Pt).unwrap();
-    assert!(pt.givens[0].meaning.starts_with("origem"), "{:?}", pt.givens[0]);
+    assert!(
+        pt.givens[0].meaning.starts_with("origem"),
+        "{:?}",
+        pt.givens[0]
+    );
     assert_eq!(pt.answers[0].value, Value::Text("sim".into()));
 }
 
@@ -396,7 +400,8 @@ fn calculator_formulas() {
         "plane-hit",
         &["origin=-2,1,2", "dir=1,0,-1", "point=1,1,0", "normal=1,1,2"],
     );
-    assert_eq!(number(&hit, 0), 1.0);
+    assert_eq!(text(&hit, 0), "yes");
+    assert_eq!(number(&hit, 1), 1.0);
     let miss = one(
         "plane-hit",
         &["origin=0,0,1", "dir=1,0,0", "point=0,0,0", "normal=0,0,1"],
@@ -413,7 +418,7 @@ fn calculator_formulas() {
                 &format!("method={method}"),
             ],
         );
-        assert_abs_diff_eq!(number(&s, 0), 4.0, epsilon = 1e-12);
+        assert_abs_diff_eq!(number(&s, 1), 4.0, epsilon = 1e-12);
     }
     assert!(
         text(
@@ -423,7 +428,7 @@ fn calculator_formulas() {
             ),
             0
         )
-        .contains("miss")
+        .contains("passes by the sphere")
     );
     let cyl = one(
         "quadric-hit",

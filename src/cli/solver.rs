@@ -2,8 +2,8 @@
 
 use super::Failure;
 use luz::report::Lang;
-use luz::solver::exercise::Exercise;
 use luz::report::render::{Format, render};
+use luz::solver::exercise::Exercise;
 use luz::solver::{answer_key, builtin, calc, ids, solve};
 use std::io::IsTerminal;
 
@@ -80,7 +80,7 @@ pub fn solve_cmd(
         let (k, v) = s
             .split_once('=')
             .ok_or_else(|| Failure(format!("--set {s:?}: expected NAME=VALUE")))?;
-        exercises[0].set(k.trim(), v)?;
+        exercises[0].set_in(k.trim(), v, lang)?;
     }
     let solutions = exercises
         .iter()

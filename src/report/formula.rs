@@ -34,11 +34,29 @@ pub const PLANE_T: Formula = f(
     r"t = \frac{\vec n\cdot(P_0 - P_s)}{\vec n\cdot\vec d}",
 );
 /// A point of a ray.
-pub const RAY_POINT: Formula = f("P = Pₛ + t d", r"P = P_s + t\,\vec d");
+pub const RAY_POINT: Formula = f("P = P_s + t d", r"P = P_s + t\,\vec d");
 /// The reflected direction of a ray, for the tracer.
-pub const MIRROR_DIRECTION: Formula = f("R = D − 2(D·N)N", r"\vec R = \vec D - 2(\vec D\cdot\vec N)\vec N");
+pub const MIRROR_DIRECTION: Formula = f(
+    "R = D − 2(D·N)N",
+    r"\vec R = \vec D - 2(\vec D\cdot\vec N)\vec N",
+);
 /// The refracted direction of a ray, for the tracer.
 pub const REFRACTED_DIRECTION: Formula = f(
     "T = η D + (η cos θᵢ − cos θₜ) N",
     r"\vec T = \eta\vec D + (\eta\cos\theta_i - \cos\theta_t)\vec N",
+);
+/// The roots of the ray–sphere quadratic a t² + 2b t + c = 0 (§6.5).
+pub const SPHERE_ROOTS: Formula = f(
+    "t = (−b ∓ √(b² − ac)) / a",
+    r"t = \frac{-b \mp \sqrt{b^2 - ac}}{a}",
+);
+/// The chapter's ray–sphere method (§6.5), for a unit direction and an eye outside.
+pub const SPHERE_CHAPTER: Formula = f(
+    "v = EO·V, d = √(r² − (EO·EO − v²)), t = v ∓ d",
+    r"v = \vec{EO}\cdot V,\ d = \sqrt{r^2 - (\vec{EO}\cdot\vec{EO} - v^2)},\ t = v \mp d",
+);
+/// The textbook quadratic formula for the ray–sphere roots.
+pub const SPHERE_NAIVE: Formula = f(
+    "t = (−b ∓ √(b² − 4ac))/2a",
+    r"t = \frac{-b \mp \sqrt{b^2 - 4ac}}{2a}",
 );

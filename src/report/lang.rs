@@ -52,7 +52,7 @@ impl Lang {
     /// assert_eq!(Lang::from_locale_vars([None, None, None]), Lang::En);
     /// ```
     #[must_use]
-    pub fn from_locale_vars<'a>(vars: [Option<&'a str>; 3]) -> Lang {
+    pub fn from_locale_vars(vars: [Option<&str>; 3]) -> Lang {
         vars.into_iter()
             .flatten()
             .find_map(Lang::from_locale)

@@ -30,6 +30,6 @@ pub mod value;
 
 pub use formula::Formula;
 pub use lang::{Lang, Texts};
-pub use solution::{Answer, GivenLine, Solution, Step};
 pub(crate) use solution::Work;
+pub use solution::{Answer, GivenLine, Solution, Step};
 pub use value::{Labelled, Value};

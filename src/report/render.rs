@@ -140,7 +140,13 @@ fn check_finite(s: &Solution, lang: Lang) -> crate::Result<()> {
     };
     for (i, st) in s.steps.iter().enumerate() {
         if !st.value.is_finite() {
-            return bad(format!("{} {}, {} {}", s.id, lang.pick("step", "passo"), i + 1, st.formula));
+            return bad(format!(
+                "{} {}, {} {}",
+                s.id,
+                lang.pick("step", "passo"),
+                i + 1,
+                st.formula
+            ));
         }
     }
     for a in &s.answers {
@@ -531,7 +537,10 @@ pub fn latex_escape(s: &str) -> String {
     let mut out = String::with_capacity(s.len() + 16);
     let mut chars = s.chars().peekable();
     while let Some(c) = chars.next() {
-        for (class, script) in [('^', superscript_char as fn(char) -> Option<&'static str>), ('_', subscript_char)] {
+        for (class, script) in [
+            ('^', superscript_char as fn(char) -> Option<&'static str>),
+            ('_', subscript_char),
+        ] {
             if let Some(first) = script(c) {
                 let mut run = first.to_string();
                 while let Some(more) = chars.peek().and_then(|n| script(*n)) {

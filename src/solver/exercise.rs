@@ -19,10 +19,9 @@
 //! message naming it.
 
 use crate::error::{Error, Result};
+use crate::report::{Lang, Texts};
 use glam::{DVec2, DVec3};
-use crate::report::Texts;
 use serde::{Deserialize, Serialize};
-
 
 /// A given's value.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -198,6 +197,26 @@ impl Exercise {
     /// # Ok::<(), luz::Error>(())
     /// ```
     pub fn set(&mut self, name: &str, value: &str) -> Result<()> {
+        self.set_in(name, value, Lang::En)
+    }
+
+    /// [`Exercise::set`] as a user of `lang` writes the value: the decimal point always; in
+    /// Portuguese also a decimal comma in a single number (`n=1,5`) and, in a vector, `;`
+    /// between the components (`N=0,5; 1; 0`).
+    ///
+    /// ```
+    /// use luz::report::Lang;
+    /// use luz::solver::{builtin, exercise::GivenValue};
+    /// let mut e = builtin("6.4")?;
+    /// e.set_in("n", "1,25", Lang::Pt)?;
+    /// assert_eq!(e.given("n").unwrap().value, GivenValue::Number(1.25));
+    /// assert!(e.set_in("n", "1,25", Lang::En).is_err());
+    /// let mut e = builtin("6.19")?;
+    /// e.set_in("d", "0,5; 0; -1", Lang::Pt)?;
+    /// assert_eq!(e.given("d").unwrap().value, GivenValue::Numbers(vec![0.5, 0.0, -1.0]));
+    /// # Ok::<(), luz::Error>(())
+    /// ```
+    pub fn set_in(&mut self, name: &str, value: &str, lang: Lang) -> Result<()> {
         let names: Vec<String> = self.givens.iter().map(|g| g.name.clone()).collect();
         let id = self.id.clone();
         let g = self
@@ -211,7 +230,7 @@ impl Exercise {
                     names.join(", ")
                 ),
             })?;
-        g.value = parse_value(name, value, &g.unit, &g.value)?;
+        g.value = parse_value(name, value, &g.unit, &g.value, lang)?;
         g.assumed = false;
         Ok(())
     }
@@ -258,7 +277,13 @@ fn check_value(id: &str, g: &Given, kind: Kind) -> Result<()> {
 
 /// Parses a `--set` value for a given whose unit is `unit` and whose current value shows its
 /// shape.
-fn parse_value(name: &str, text: &str, unit: &str, current: &GivenValue) -> Result<GivenValue> {
+fn parse_value(
+    name: &str,
+    text: &str,
+    unit: &str,
+    current: &GivenValue,
+    lang: Lang,
+) -> Result<GivenValue> {
     let err = |problem: String| Error::Invalid {
         location: format!("--set {name}={text}"),
         problem,
@@ -267,18 +292,30 @@ fn parse_value(name: &str, text: &str, unit: &str, current: &GivenValue) -> Resu
         GivenValue::Text(_) => Ok(GivenValue::Text(text.trim().to_string())),
         GivenValue::Numbers(v) => {
             let inner = text.trim().trim_start_matches('[').trim_end_matches(']');
-            let parts: std::result::Result<Vec<f64>, _> =
-                inner.split(',').map(|p| p.trim().parse::<f64>()).collect();
+            let separator = if inner.contains(';') { ';' } else { ',' };
+            let parts: Option<Vec<f64>> = inner
+                .split(separator)
+                .map(|p| {
+                    if separator == ';' {
+                        lang.parse_number(p)
+                    } else {
+                        p.trim().parse::<f64>().ok()
+                    }
+                })
+                .collect();
             match parts {
-                Ok(p) if p.len() == v.len() && p.iter().all(|x| x.is_finite()) => {
+                Some(p) if p.len() == v.len() && p.iter().all(|x| x.is_finite()) => {
                     Ok(GivenValue::Numbers(p))
                 }
-                Ok(p) => Err(err(format!(
+                Some(p) if p.len() == v.len() => {
+                    Err(err(format!("expected {} finite numbers", v.len())))
+                }
+                Some(p) => Err(err(format!(
                     "expected {} numbers, got {}",
                     v.len(),
                     p.len()
                 ))),
-                Err(_) => Err(err(format!(
+                None => Err(err(format!(
                     "expected {} numbers separated by commas, like 1,2,3",
                     v.len()
                 ))),
@@ -291,6 +328,7 @@ fn parse_value(name: &str, text: &str, unit: &str, current: &GivenValue) -> Resu
                 .find(|(i, c)| {
                     !(c.is_ascii_digit()
                         || *c == '.'
+                        || (*c == ',' && lang == Lang::Pt)
                         || *c == '-'
                         || *c == '+'
                         || ((*c == 'e' || *c == 'E')
@@ -301,7 +339,7 @@ fn parse_value(name: &str, text: &str, unit: &str, current: &GivenValue) -> Resu
                 .map(|(i, _)| i)
                 .unwrap_or(t.len());
             let (num, suffix) = t.split_at(split);
-            let x: f64 = num.parse().map_err(|_| {
+            let x: f64 = lang.parse_number(num).ok_or_else(|| {
                 err("expected a number, optionally with a unit (45deg, 0.78rad, 3m)".into())
             })?;
             if !x.is_finite() {

@@ -1,12 +1,13 @@
 //! Exercises 6.17–6.21: ray intersections (§6.5) and the order of interpolation (§6.6).
 
 use super::exercise::{Inputs, Kind, Spec, spec};
-use crate::report::{Step, Value, Work, formula};
+use super::steps;
 use crate::error::Result;
 use crate::intersect::Ray;
-use crate::intersect::plane::{PlaneIntersection, intersect_plane};
+use crate::intersect::plane::intersect_plane;
 use crate::intersect::sphere::{Sphere, SphereMethod};
 use crate::intersect::triangle::watertight;
+use crate::report::{Step, Value, Work};
 use crate::shading::{ScanOrder, barycentric, gouraud, gouraud_scanline};
 use glam::{DVec2, DVec3};
 
@@ -20,100 +21,19 @@ fn columns_label(w: &Work) -> String {
 }
 
 fn rows_columns(w: &Work) -> &'static str {
-    w.lang.pick("I_rows(p), I_columns(p)", "I_linhas(p), I_colunas(p)")
+    w.lang
+        .pick("I_rows(p), I_columns(p)", "I_linhas(p), I_colunas(p)")
 }
 
 fn rows_columns_tex(w: &Work) -> &'static str {
-    w.lang.pick(r"I_{rows}(p),\ I_{columns}(p)", r"I_{linhas}(p),\ I_{colunas}(p)")
+    w.lang.pick(
+        r"I_{rows}(p),\ I_{columns}(p)",
+        r"I_{linhas}(p),\ I_{colunas}(p)",
+    )
 }
 
 fn v3(v: DVec3) -> Value {
     Value::Vector(v.to_array().to_vec())
-}
-
-
-/// Steps for a ray against a plane through `p0` with normal `n`; the answers.
-fn plane_steps(w: &mut Work, ray: &Ray, p0: DVec3, n: DVec3) -> Result<()> {
-    let nd = n.dot(ray.direction);
-    w.push(Step::new(w.t(
-            "The denominator n·d (zero: the ray is parallel to the plane):",
-            "O denominador n·d (zero: o raio é paralelo ao plano):",
-        ))
-.math("n·d", r"\vec n\cdot\vec d")
-.with(format!("{} · {}", w.vec3(n), w.vec3(ray.direction)))
-.value(Value::Number(nd), ""));
-    match intersect_plane(ray, p0, n, 0.0)? {
-        PlaneIntersection::Hit(h) => {
-            w.push(Step::new(w.t(
-                    "The ray parameter at the plane:",
-                    "O parâmetro do raio no plano:",
-                ))
-.formula(formula::PLANE_T)
-.with(format!("{} · {} / {}", w.vec3(n), w.vec3(p0 - ray.origin), w.numc(nd)))
-.value(Value::Number(h.t), ""));
-            w.push(Step::new(w.t(
-                    "t > 0, so the ray meets the plane at",
-                    "t > 0, então o raio encontra o plano em",
-                ))
-.math("P = P_s + t d", r"P = P_s + t\,\vec d")
-.with(format!("{} + {} · {}", w.vec3(ray.origin), w.num(h.t), w.vec3(ray.direction)))
-.value(v3(h.point), ""));
-            w.push(Step::new(w.t("Check: P is on the plane.", "Verificação: P está no plano."))
-.math("(P − P₀)·n", r"(P - P_0)\cdot\vec n")
-.with(format!("{} · {}", w.vec3(h.point - p0), w.vec3(n)))
-.value(Value::Number((h.point - p0).dot(n)), ""));
-            w.answer(
-                &w.t("meets", "intersecta"),
-                Value::Text(w.t("yes", "sim")),
-                "",
-            );
-            w.answer("t", Value::Number(h.t), "");
-            w.answer("P", v3(h.point), "");
-        }
-        PlaneIntersection::Behind { t } => {
-            w.push(Step::new(w.t(
-                    "The line meets the plane behind the ray's origin (t ≤ 0): the ray does not.",
-                    "A reta encontra o plano atrás da origem do raio (t ≤ 0): o raio não.",
-                ))
-.formula(formula::PLANE_T)
-.with(format!("{} · {} / {}", w.vec3(n), w.vec3(p0 - ray.origin), w.numc(nd)))
-.value(Value::Number(t), ""));
-            w.answer(
-                &w.t("meets", "intersecta"),
-                Value::Text(w.t(
-                    "no: the plane is behind the ray",
-                    "não: o plano está atrás do raio",
-                )),
-                "",
-            );
-        }
-        PlaneIntersection::Parallel => {
-            w.note(w.t(
-                "n·d = 0 and P_s is off the plane: no intersection.",
-                "n·d = 0 e P_s está fora do plano: sem interseção.",
-            ));
-            w.answer(
-                &w.t("meets", "intersecta"),
-                Value::Text(w.t(
-                    "no: the ray is parallel to the plane",
-                    "não: o raio é paralelo ao plano",
-                )),
-                "",
-            );
-        }
-        PlaneIntersection::InPlane => {
-            w.note(w.t(
-                "n·d = 0 and P_s is on the plane: the whole ray lies in it.",
-                "n·d = 0 e P_s está no plano: todo o raio está nele.",
-            ));
-            w.answer(
-                &w.t("meets", "intersecta"),
-                Value::Text(w.t("the ray lies in the plane", "o raio está contido no plano")),
-                "",
-            );
-        }
-    }
-    Ok(())
 }
 
 pub(crate) const SPECS_6_17: &[Spec] = &[spec("Ps", Kind::Numbers(3)), spec("d", Kind::Numbers(3))];
@@ -139,7 +59,7 @@ pub(crate) fn ex_6_17(i: &Inputs, w: &mut Work) -> Result<()> {
         Value::Text("t = −z_s/z_d, P = P_s + t d".into()),
         "",
     );
-    plane_steps(w, &ray, DVec3::ZERO, DVec3::Z)
+    steps::plane(w, &ray, DVec3::ZERO, DVec3::Z)
 }
 
 pub(crate) const SPECS_6_18: &[Spec] = &[
@@ -156,11 +76,16 @@ pub(crate) fn ex_6_18(i: &Inputs, w: &mut Work) -> Result<()> {
     if [a, b, c].iter().any(|p| p.y != 0.0) {
         w.inconsistency(w.t("the triangle is said to lie on the xz plane, but a vertex has y ≠ 0; its own plane is used.", "diz-se que o triângulo está no plano xz, mas um vértice tem y ≠ 0; usa-se o plano do próprio triângulo."));
     }
-    w.push(Step::new(w.t(
+    w.push(
+        Step::new(w.t(
             "First the plane y = 0 (P₀ = (0,0,0), n = (0,1,0)):",
             "Primeiro o plano y = 0 (P₀ = (0,0,0), n = (0,1,0)):",
         ))
-.math("t = −y_s / y_d  (y_d ≠ 0),  P = P_s + t d", r"t = -\frac{y_s}{y_d}\ (y_d\neq 0),\quad P = P_s + t\,\vec d"));
+        .math(
+            "t = −y_s / y_d  (y_d ≠ 0),  P = P_s + t d",
+            r"t = -\frac{y_s}{y_d}\ (y_d\neq 0),\quad P = P_s + t\,\vec d",
+        ),
+    );
     w.push(Step::new(w.t("Then P is in the triangle when its barycentric coordinates (in the xz plane) are all ≥ 0:", "Depois P está no triângulo quando suas coordenadas baricêntricas (no plano xz) são todas ≥ 0:"))
 .math("P = λ_A A + λ_B B + λ_C C,  λ_A + λ_B + λ_C = 1,  λ ≥ 0", r"P = \lambda_A A + \lambda_B B + \lambda_C C,\quad \textstyle\sum\lambda = 1,\quad \lambda \ge 0"));
     if i.assumed("A") || i.assumed("Ps") {
@@ -191,29 +116,46 @@ pub(crate) fn ex_6_18(i: &Inputs, w: &mut Work) -> Result<()> {
         );
         return Ok(());
     };
-    w.push(Step::new(w.t("The ray meets the plane at", "O raio encontra o plano em"))
-.math("t = n·(A − P_s)/(n·d),  P = P_s + t d", r"t = \frac{\vec n\cdot(A - P_s)}{\vec n\cdot\vec d},\quad P = P_s + t\,\vec d")
-.with(format!("{} + {} · {}", w.vec3(ray.origin), w.num(h.t), w.vec3(ray.direction)))
-.value(v3(h.point), ""));
+    w.push(
+        Step::new(w.t("The ray meets the plane at", "O raio encontra o plano em"))
+            .math(
+                "t = n·(A − P_s)/(n·d),  P = P_s + t d",
+                r"t = \frac{\vec n\cdot(A - P_s)}{\vec n\cdot\vec d},\quad P = P_s + t\,\vec d",
+            )
+            .with(format!(
+                "{} + {} · {}",
+                w.vec3(ray.origin),
+                w.num(h.t),
+                w.vec3(ray.direction)
+            ))
+            .value(v3(h.point), ""),
+    );
     let l = barycentric(h.point, a, b, c)?;
     let inside = l.min_element() >= 0.0;
-    w.push(Step::new(w.t(
+    w.push(
+        Step::new(w.t(
             "Barycentric coordinates of P:",
             "Coordenadas baricêntricas de P:",
         ))
-.math("(λ_A, λ_B, λ_C)", r"(\lambda_A, \lambda_B, \lambda_C)")
-.value(v3(l), ""));
+        .math("(λ_A, λ_B, λ_C)", r"(\lambda_A, \lambda_B, \lambda_C)")
+        .value(v3(l), ""),
+    );
     let wt = watertight(&ray, a, b, c, 0.0);
-    w.push(Step::new(w.t(
+    w.push(
+        Step::new(w.t(
             "Cross-check with the watertight ray–triangle test (Woop et al.):",
             "Conferência com o teste raio–triângulo estanque (Woop et al.):",
         ))
-.math("hit?", r"\text{hit?}")
-.value(Value::Text(if wt.is_some() {
-            w.t("hit", "acerta")
-        } else {
-            w.t("miss", "erra")
-        }), ""));
+        .math("hit?", r"\text{hit?}")
+        .value(
+            Value::Text(if wt.is_some() {
+                w.t("hit", "acerta")
+            } else {
+                w.t("miss", "erra")
+            }),
+            "",
+        ),
+    );
     if inside {
         w.answer(
             &w.t("meets", "intersecta"),
@@ -245,7 +187,7 @@ pub(crate) const SPECS_6_19: &[Spec] = &[
 pub(crate) fn ex_6_19(i: &Inputs, w: &mut Work) -> Result<()> {
     let ray = Ray::new(i.vec3("Ps"), i.vec3("d"))?;
     let (p0, n) = (i.vec3("P0"), i.vec3("n"));
-    plane_steps(w, &ray, p0, n)?;
+    steps::plane(w, &ray, p0, n)?;
     let nd = n.dot(ray.direction);
     if nd != 0.0 {
         let chapter_t = n.dot(ray.origin - p0) / nd;
@@ -276,13 +218,21 @@ pub(crate) fn ex_6_20(i: &Inputs, w: &mut Work) -> Result<()> {
     let ray = Ray::new(i.vec3("Ps"), i.vec3("d"))?;
     let f = ray.origin - sphere.center();
     let [a, b, c] = sphere.coefficients(&ray);
-    w.push(Step::new(w.t(
+    w.push(
+        Step::new(w.t(
             "Substitute P(t) into |P − C|² = r²: a quadratic a t² + 2b t + c = 0 with f = P_s − C.",
             "Substitua P(t) em |P − C|² = r²: uma quadrática a t² + 2b t + c = 0 com f = P_s − C.",
         ))
-.math("a = d·d,  b = f·d,  c = f·f − r²", r"a = \vec d\cdot\vec d,\quad b = f\cdot\vec d,\quad c = f\cdot f - r^2")
-.with(format!("f = {}", w.vec3(f)))
-.value(Value::points([("a", vec![a]), ("b", vec![b]), ("c", vec![c])]), ""));
+        .math(
+            "a = d·d,  b = f·d,  c = f·f − r²",
+            r"a = \vec d\cdot\vec d,\quad b = f\cdot\vec d,\quad c = f\cdot f - r^2",
+        )
+        .with(format!("f = {}", w.vec3(f)))
+        .value(
+            Value::points([("a", vec![a]), ("b", vec![b]), ("c", vec![c])]),
+            "",
+        ),
+    );
     if c < 0.0 {
         w.inconsistency(format!(
             "{} |P_s − C| = {} < r = {}: {}",
@@ -306,83 +256,7 @@ pub(crate) fn ex_6_20(i: &Inputs, w: &mut Work) -> Result<()> {
             )
         ));
     }
-    let Some(roots) = sphere.roots(&ray, SphereMethod::Robust) else {
-        w.push(Step::new(w.t(
-                "The discriminant is negative: no intersection.",
-                "O discriminante é negativo: sem interseção.",
-            ))
-.math("b² − ac < 0", r"b^2 - ac < 0")
-.with(format!("{}² − {} · {}", w.num(b), w.num(a), w.num(c)))
-.value(Value::Number(b * b - a * c), ""));
-        w.answer(
-            &w.t("meets", "intersecta"),
-            Value::Text(w.t("no", "não")),
-            "",
-        );
-        return Ok(());
-    };
-    w.push(Step::new(w.t(
-            "The roots (computed by the stable pair q = −(b + sign(b)√(b² − ac)), t = c/q, q/a):",
-            "As raízes (pelo par estável q = −(b + sign(b)√(b² − ac)), t = c/q, q/a):",
-        ))
-.math("t = (−b ∓ √(b² − ac)) / a", r"t = \frac{-b \mp \sqrt{b^2 - ac}}{a}")
-.with(format!(
-            "(−{} ∓ √({}² − {} · {})) / {}",
-            w.numc(b),
-            w.numc(b),
-            w.num(a),
-            w.numc(c),
-            w.num(a)
-        ))
-.value(Value::points([("t₁", vec![roots.near]), ("t₂", vec![roots.far])]), ""));
-    let (p_near, p_far) = (ray.at(roots.near), ray.at(roots.far));
-    w.push(Step::new(w.t(
-            "The two points of the line on the sphere:",
-            "Os dois pontos da reta sobre a esfera:",
-        ))
-.math("P = P_s + t d", r"P = P_s + t\,\vec d")
-.with(format!("{} + t · {}", w.vec3(ray.origin), w.vec3(ray.direction)))
-.value(Value::points([("P₁", p_near.to_array().to_vec()), ("P₂", p_far.to_array().to_vec())]), ""));
-    let check = [
-        (p_near - sphere.center()).length(),
-        (p_far - sphere.center()).length(),
-    ];
-    w.push(Step::new(w.t(
-            "Check: both are at distance r from the centre.",
-            "Verificação: ambos estão à distância r do centro.",
-        ))
-.math("|P − C|", r"|P - C|")
-.value(Value::points([("|P₁ − C|", vec![check[0]]), ("|P₂ − C|", vec![check[1]])]), ""));
-    match sphere.intersect(&ray, 0.0, SphereMethod::Robust) {
-        Some(h) => {
-            w.answer(
-                &w.t("hit ahead (t > 0)", "interseção à frente (t > 0)"),
-                v3(h.point),
-                "",
-            );
-            w.answer("t", Value::Number(h.t), "");
-            if roots.near <= 0.0 {
-                w.answer(
-                    &w.t(
-                        "other point of the line (behind, t < 0)",
-                        "outro ponto da reta (atrás, t < 0)",
-                    ),
-                    v3(p_near),
-                    "",
-                );
-            } else {
-                w.answer(&w.t("exit point", "ponto de saída"), v3(p_far), "");
-            }
-        }
-        None => w.answer(
-            &w.t("meets", "intersecta"),
-            Value::Text(w.t(
-                "no: the sphere is behind the ray",
-                "não: a esfera está atrás do raio",
-            )),
-            "",
-        ),
-    }
+    steps::sphere(w, &sphere, &ray, SphereMethod::Robust)?;
     Ok(())
 }
 
@@ -419,7 +293,8 @@ pub(crate) fn ex_6_21(i: &Inputs, w: &mut Work) -> Result<()> {
     let tri = [quad[0], quad[1], quad[2]];
     let qr = gouraud_scanline(&quad, &qv, p, ScanOrder::Rows)?;
     let qc = gouraud_scanline(&quad, &qv, p, ScanOrder::Columns)?;
-    w.push(Step::new(format!(
+    w.push(
+        Step::new(format!(
             "{} p = {}: {}",
             w.t("Quadrilateral at", "Quadrilátero em"),
             w.vector(&[p.x, p.y]),
@@ -428,8 +303,12 @@ pub(crate) fn ex_6_21(i: &Inputs, w: &mut Work) -> Result<()> {
                 "linhas primeiro, depois colunas primeiro."
             )
         ))
-.math(rows_columns(w), rows_columns_tex(w))
-.value(Value::points([(rows_label(w), vec![qr]), (columns_label(w), vec![qc])]), ""));
+        .math(rows_columns(w), rows_columns_tex(w))
+        .value(
+            Value::points([(rows_label(w), vec![qr]), (columns_label(w), vec![qc])]),
+            "",
+        ),
+    );
     let tr = gouraud_scanline(&tri, &tv, p, ScanOrder::Rows)?;
     let tc = gouraud_scanline(&tri, &tv, p, ScanOrder::Columns)?;
     let l = barycentric(
@@ -439,7 +318,8 @@ pub(crate) fn ex_6_21(i: &Inputs, w: &mut Work) -> Result<()> {
         tri[2].extend(0.0),
     )?;
     let tb = gouraud(l, [tv[0], tv[1], tv[2]]);
-    w.push(Step::new(format!(
+    w.push(
+        Step::new(format!(
             "{} {}",
             w.t(
                 "Triangle at the same point: rows first, columns first, barycentric",
@@ -447,8 +327,19 @@ pub(crate) fn ex_6_21(i: &Inputs, w: &mut Work) -> Result<()> {
             ),
             w.vector(&l.to_array())
         ))
-.math(&format!("{}, Σ λᵢ Iᵢ", rows_columns(w)), &format!(r"{},\ \textstyle\sum\lambda_i I_i", rows_columns_tex(w)))
-.value(Value::points([(rows_label(w), vec![tr]), (columns_label(w), vec![tc]), ("Σ λᵢ Iᵢ".to_string(), vec![tb])]), ""));
+        .math(
+            &format!("{}, Σ λᵢ Iᵢ", rows_columns(w)),
+            &format!(r"{},\ \textstyle\sum\lambda_i I_i", rows_columns_tex(w)),
+        )
+        .value(
+            Value::points([
+                (rows_label(w), vec![tr]),
+                (columns_label(w), vec![tc]),
+                ("Σ λᵢ Iᵢ".to_string(), vec![tb]),
+            ]),
+            "",
+        ),
+    );
     w.answer(
         &w.t("reason", "razão"),
         Value::Text(w.t(
@@ -470,7 +361,11 @@ pub(crate) fn ex_6_21(i: &Inputs, w: &mut Work) -> Result<()> {
             "triangle: rows, columns, barycentric",
             "triângulo: linhas, colunas, baricêntrico",
         ),
-        Value::points([(rows_label(w), vec![tr]), (columns_label(w), vec![tc]), ("Σ λᵢ Iᵢ".to_string(), vec![tb])]),
+        Value::points([
+            (rows_label(w), vec![tr]),
+            (columns_label(w), vec![tc]),
+            ("Σ λᵢ Iᵢ".to_string(), vec![tb]),
+        ]),
         "",
     );
     Ok(())

@@ -1,10 +1,11 @@
 //! Exercises 6.15 (hemicube form factors) and 6.22 (the shadow map's transform).
 
 use super::exercise::{Inputs, Kind, Spec, spec};
-use crate::report::{Step, Value, Work};
+use super::steps;
 use crate::camera::Camera;
 use crate::error::{Error, Result};
-use crate::radiosity::hemicube::{hemicube_sum, side_cell_delta, top_cell_delta};
+use crate::radiosity::hemicube::{side_cell_delta, top_cell_delta};
+use crate::report::{Step, Value, Work};
 use crate::shadow::{image_to_shadow_map, to_shadow_map};
 
 pub(crate) const SPECS_6_15: &[Spec] = &[spec("dF", Kind::Number), spec("cells", Kind::Number)];
@@ -27,7 +28,7 @@ pub(crate) fn ex_6_15(i: &Inputs, w: &mut Work) -> Result<()> {
         });
     }
     w.push(Step::new(w.t("The form factor of a patch is the sum of the delta form factors of the hemicube cells it covers:", "O fator de forma de um retalho é a soma dos fatores de forma das células do semicubo que ele cobre:"))
-.math("F_ij = Σ_{cells q covered by A_j} ΔF_q", r"F_{ij} = \sum_{q\,\in\,A_j}\Delta F_q"));
+.math("F_ij = Σ_{q ∈ A_j} ΔF_q", r"F_{ij} = \sum_{q\,\in\,A_j}\Delta F_q"));
     if i.assumed("cells") {
         w.assume(format!(
             "{} {} {}",
@@ -37,10 +38,12 @@ pub(crate) fn ex_6_15(i: &Inputs, w: &mut Work) -> Result<()> {
         ));
     }
     let f = df * cells;
-    w.push(Step::new(w.t("With a constant ΔF:", "Com ΔF constante:"))
-.math("F_ij = k ΔF", r"F_{ij} = k\,\Delta F")
-.with(format!("{} · {}", w.num(cells), w.num(df)))
-.value(Value::Number(f), ""));
+    w.push(
+        Step::new(w.t("With a constant ΔF:", "Com ΔF constante:"))
+            .math("F_ij = k ΔF", r"F_{ij} = k\,\Delta F")
+            .with(format!("{} · {}", w.num(cells), w.num(df)))
+            .value(Value::Number(f), ""),
+    );
     if f > 1.0 {
         w.inconsistency(w.t("a form factor above 1 is impossible: fewer cells, or a smaller ΔF, are needed.", "um fator de forma acima de 1 é impossível: são necessárias menos células, ou um ΔF menor."));
     }
@@ -80,12 +83,7 @@ pub(crate) fn ex_6_15(i: &Inputs, w: &mut Work) -> Result<()> {
     w.push(Step::new(format!("{} N = {}:", w.t("The real deltas of a hemicube of resolution", "Os fatores reais de um semicubo de resolução"), n))
 .math("ΔF_top = ΔA/(π(x² + y² + 1)²), ΔF_side = z ΔA/(π(y² + z² + 1)²)", r"\Delta F_{top} = \frac{\Delta A}{\pi(x^2+y^2+1)^2},\quad \Delta F_{side} = \frac{z\,\Delta A}{\pi(y^2+z^2+1)^2}")
 .value(Value::points([(w.t("top centre", "centro do topo"), vec![centre]), (w.t("top corner", "canto do topo"), vec![corner]), (w.t("side, bottom cell", "lateral, célula inferior"), vec![side])]), ""));
-    w.push(Step::new(w.t(
-            "Their sum over the whole hemicube (it tends to 1 as N grows):",
-            "Sua soma sobre o semicubo inteiro (tende a 1 quando N cresce):",
-        ))
-.math("Σ ΔF", r"\sum\Delta F")
-.value(Value::Number(hemicube_sum(n)?), ""));
+    steps::hemicube_sum(w, n)?;
     w.answer("F_ij", Value::Number(f), "");
     Ok(())
 }
@@ -170,17 +168,17 @@ pub(crate) fn ex_6_22(i: &Inputs, w: &mut Work) -> Result<()> {
         ));
     }
     let m = image_to_shadow_map(&eye, &light, near, far);
-    w.push(Step::new(w.t(
-            "The composite matrix:",
-            "A matriz composta:",
-        ))
-.math("M", "M")
-.value(Value::matrix4(m), ""));
+    w.push(
+        Step::new(w.t("The composite matrix:", "A matriz composta:"))
+            .math("M", "M")
+            .value(Value::matrix4(m), ""),
+    );
     // The worked pixel: where the eye sees the given point.
     let world = i.vec3("point");
     let to_eye = eye.viewport() * eye.projection(near, far) * eye.view();
     let pi = to_eye.project_point3(world);
-    w.push(Step::new(format!(
+    w.push(
+        Step::new(format!(
             "{} {} {}",
             w.t(
                 "The eye sees the floor point",
@@ -192,18 +190,21 @@ pub(crate) fn ex_6_22(i: &Inputs, w: &mut Work) -> Result<()> {
                 "no pixel (com sua profundidade):"
             )
         ))
-.math("p_I = (x_I, y_I, z_I)", r"p_I = (x_I, y_I, z_I)")
-.value(Value::Vector(pi.to_array().to_vec()), ""));
+        .math("p_I = (x_I, y_I, z_I)", r"p_I = (x_I, y_I, z_I)")
+        .value(Value::Vector(pi.to_array().to_vec()), ""),
+    );
     let pm = to_shadow_map(&m, pi.x, pi.y, pi.z).ok_or(Error::Degenerate {
         what: "the worked point is behind the light",
     })?;
-    w.push(Step::new(w.t(
+    w.push(
+        Step::new(w.t(
             "Applying M and dividing by w gives the texel and the depth the light sees there:",
             "Aplicar M e dividir por w dá o texel e a profundidade que a fonte vê ali:",
         ))
-.math("p_M = M p_I / w", r"p_M = \frac{M\,p_I}{w}")
-.with(format!("M · {}", w.vector(&pi.to_array())))
-.value(Value::Vector(pm.to_array().to_vec()), ""));
+        .math("p_M = M p_I / w", r"p_M = \frac{M\,p_I}{w}")
+        .with(format!("M · {}", w.vector(&pi.to_array())))
+        .value(Value::Vector(pm.to_array().to_vec()), ""),
+    );
     let direct =
         (light.viewport() * light.projection(near, far) * light.view()).project_point3(world);
     w.push(Step::new(w.t("Check: projecting the world point directly into the light's image gives the same texel.", "Verificação: projetar o ponto diretamente na imagem da fonte dá o mesmo texel."))

@@ -1,18 +1,16 @@
 //! Exercises 6.1–6.9 and 6.16: photometry, Snell's law and Fresnel (§6.1, §6.4).
 
 use super::exercise::{Inputs, Kind, Spec, spec};
-use crate::report::{Step, Value, Work, formula};
+use super::steps::{self, Medium};
 use crate::error::Result;
 use crate::optics::{self, Refraction};
 use crate::photometry;
+use crate::report::{Step, Value, Work};
 use std::f64::consts::{FRAC_PI_2, PI};
 
 /// The names of Exercise 6.7's two absorptions.
 fn absorption_labels(w: &Work) -> (String, String) {
-    (
-        w.t("A_polished", "A_polida"),
-        w.t("A_rough", "A_rugosa"),
-    )
+    (w.t("A_polished", "A_polida"), w.t("A_rough", "A_rugosa"))
 }
 
 pub(crate) const SPECS_6_1: &[Spec] = &[spec("I", Kind::Number)];
@@ -23,21 +21,16 @@ pub(crate) fn ex_6_1(i: &Inputs, w: &mut Work) -> Result<()> {
         "\"totalling I = 100 candelas\" is read as an intensity of 100 cd in every direction (an intensity is per solid angle; it does not total). Change it with --set I=…",
         "\"totalizando I = 100 candelas\" é lido como intensidade de 100 cd em cada direção (intensidade é por ângulo sólido; não se totaliza). Mude com --set I=…",
     ));
-    w.push(Step::new(w.t(
+    w.push(
+        Step::new(w.t(
             "An isotropic source sends its flux through the whole sphere of directions.",
             "Uma fonte isotrópica envia seu fluxo por toda a esfera de direções.",
         ))
-.math("ω = 4π", r"\omega = 4\pi")
-.with(format!("4 · {}", w.num(PI)))
-.value(Value::Number(photometry::SPHERE_SOLID_ANGLE), "sr"));
-    let phi = photometry::isotropic_flux(intensity)?;
-    w.push(Step::new(w.t(
-            "Flux is intensity times solid angle.",
-            "O fluxo é a intensidade vezes o ângulo sólido.",
-        ))
-.formula(formula::ISOTROPIC_FLUX)
-.with(format!("4π · {}", w.num(intensity)))
-.value(Value::Number(phi), "lm"));
+        .math("ω = 4π", r"\omega = 4\pi")
+        .with(format!("4 · {}", w.num(PI)))
+        .value(Value::Number(photometry::SPHERE_SOLID_ANGLE), "sr"),
+    );
+    let phi = steps::isotropic_flux(w, intensity)?;
     w.answer("Φ", Value::Number(phi), "lm");
     Ok(())
 }
@@ -86,13 +79,15 @@ pub(crate) fn ex_6_4(i: &Inputs, w: &mut Work) -> Result<()> {
 .with(format!("{} / {}", w.num(c), w.num(n)))
 .value(Value::Number(v), "m/s"));
     let exact = photometry::speed_in_medium(n, photometry::SPEED_OF_LIGHT)?;
-    w.push(Step::new(w.t(
+    w.push(
+        Step::new(w.t(
             "With the exact c = 299 792 458 m/s instead of the chapter's 3.0 × 10⁸ m/s:",
             "Com o c exato = 299 792 458 m/s em vez dos 3,0 × 10⁸ m/s do capítulo:",
         ))
-.math("v = 299 792 458 / n", r"v = \frac{299\,792\,458}{n}")
-.with(format!("299792458 / {}", w.num(n)))
-.value(Value::Number(exact), "m/s"));
+        .math("v = 299 792 458 / n", r"v = \frac{299\,792\,458}{n}")
+        .with(format!("299792458 / {}", w.num(n)))
+        .value(Value::Number(exact), "m/s"),
+    );
     w.answer("v", Value::Number(v), "m/s");
     Ok(())
 }
@@ -107,46 +102,32 @@ pub(crate) const SPECS_6_5: &[Spec] = &[
 
 /// The emergence of the ray through a cube surrounded by index `n_out`, as steps; the answer.
 fn cube_emergence(w: &mut Work, theta: f64, n_glass: f64, n_out: f64, exit: &str) -> Result<Value> {
-    let inside = match optics::snell(theta, n_out, n_glass)? {
-        Refraction::Transmitted(t) => t,
-        Refraction::TotalInternalReflection => {
-            // Only when the surrounding medium is denser than the glass.
-            let tir = w.t(
-                "total internal reflection at the top face (the ray does not enter)",
-                "reflexão total interna na face superior (o raio não entra)",
-            );
-            w.push(Step::new(w.t(
-                    "Snell at the top face: n_out sin θ / n_glass exceeds 1.",
-                    "Snell na face superior: n_out sin θ / n_glass excede 1.",
-                ))
-.math("n_out sin θ / n_glass > 1", r"\frac{n_{out}\sin\theta}{n_{glass}} > 1")
-.with(format!(
-                    "{} · sin {}° / {} = {}",
-                    w.num(n_out),
-                    w.num(theta.to_degrees()),
-                    w.num(n_glass),
-                    w.num(n_out * theta.sin() / n_glass)
-                ))
-.value(Value::Text(tir.clone()), ""));
-            return Ok(Value::Text(tir));
-        }
+    let out = Medium {
+        name: "n_out",
+        tex: "n_{out}",
+        n: n_out,
     };
-    w.push(Step::new(format!(
-            "{} n = {}:",
-            w.t(
-                "Snell at the top face, from the surrounding medium",
-                "Snell na face superior, a partir do meio envolvente"
-            ),
-            w.num(n_out)
-        ))
-.math("θₜ = asin(n_out sin θ / n_glass)", r"\theta_t = \arcsin\frac{n_{out}\sin\theta}{n_{glass}}")
-.with(format!(
-            "asin({} · sin {}° / {})",
-            w.num(n_out),
-            w.num(theta.to_degrees()),
-            w.num(n_glass)
-        ))
-.value(Value::Number(inside.to_degrees()), "°"));
+    let glass = Medium {
+        name: "n_glass",
+        tex: "n_{glass}",
+        n: n_glass,
+    };
+    let text = format!(
+        "{} n = {}:",
+        w.t(
+            "Snell at the top face, from the surrounding medium",
+            "Snell na face superior, a partir do meio envolvente"
+        ),
+        w.num(n_out)
+    );
+    // Total internal reflection here only when the surrounding medium is denser than the glass.
+    let tir = w.t(
+        "total internal reflection at the top face (the ray does not enter)",
+        "reflexão total interna na face superior (o raio não entra)",
+    );
+    let Refraction::Transmitted(inside) = steps::snell(w, text, theta, out, glass, &tir)? else {
+        return Ok(Value::Text(tir));
+    };
     let at_exit = if exit == "bottom" {
         inside
     } else {
@@ -171,54 +152,27 @@ fn cube_emergence(w: &mut Work, theta: f64, n_glass: f64, n_out: f64, exit: &str
             r"\theta_{exit} = 90^\circ - \theta_t",
         )
     };
-    w.push(Step::new(text)
-.math(formula, latex)
-.value(Value::Number(at_exit.to_degrees()), "°"));
-    if let Some(c) = optics::critical_angle(n_glass, n_out)? {
-        w.push(Step::new(w.t(
-                "The critical angle for leaving the glass:",
-                "O ângulo crítico para sair do vidro:",
-            ))
-.math("θc = asin(n_out / n_glass)", r"\theta_c = \arcsin\frac{n_{out}}{n_{glass}}")
-.with(format!("asin({} / {})", w.num(n_out), w.num(n_glass)))
-.value(Value::Number(c.to_degrees()), "°"));
-    }
-    Ok(match optics::snell(at_exit, n_glass, n_out)? {
-        Refraction::Transmitted(e) => {
-            w.push(Step::new(w.t(
-                    "Snell at the exit face, from the glass out:",
-                    "Snell na face de saída, do vidro para fora:",
-                ))
-.math("θ_e = asin(n_glass sin θ_exit / n_out)", r"\theta_e = \arcsin\frac{n_{glass}\sin\theta_{exit}}{n_{out}}")
-.with(format!(
-                    "asin({} · sin {}° / {})",
-                    w.num(n_glass),
-                    w.num(at_exit.to_degrees()),
-                    w.num(n_out)
-                ))
-.value(Value::Number(e.to_degrees()), "°"));
-            Value::Number(e.to_degrees())
-        }
-        Refraction::TotalInternalReflection => {
-            let tir = w.t(
-                "total internal reflection (no emergence)",
-                "reflexão total interna (não emerge)",
-            );
-            w.push(Step::new(w.t(
-                    "n_glass sin θ_exit / n_out exceeds 1: the ray does not leave by this face.",
-                    "n_glass sin θ_exit / n_out excede 1: o raio não sai por esta face.",
-                ))
-.math("n_glass sin θ_exit / n_out > 1", r"\frac{n_{glass}\sin\theta_{exit}}{n_{out}} > 1")
-.with(format!(
-                    "{} · sin {}° / {} = {}",
-                    w.num(n_glass),
-                    w.num(at_exit.to_degrees()),
-                    w.num(n_out),
-                    w.num(n_glass * at_exit.sin() / n_out)
-                ))
-.value(Value::Text(tir.clone()), ""));
-            Value::Text(tir)
-        }
+    w.push(
+        Step::new(text)
+            .math(formula, latex)
+            .value(Value::Number(at_exit.to_degrees()), "°"),
+    );
+    let critical = w.t(
+        "The critical angle for leaving the glass:",
+        "O ângulo crítico para sair do vidro:",
+    );
+    steps::critical_angle(w, critical, glass, out)?;
+    let text = w.t(
+        "Snell at the exit face, from the glass out:",
+        "Snell na face de saída, do vidro para fora:",
+    );
+    let tir = w.t(
+        "total internal reflection (no emergence)",
+        "reflexão total interna (não emerge)",
+    );
+    Ok(match steps::snell(w, text, at_exit, glass, out, &tir)? {
+        Refraction::Transmitted(e) => Value::Number(e.to_degrees()),
+        Refraction::TotalInternalReflection => Value::Text(tir),
     })
 }
 
@@ -264,19 +218,24 @@ pub(crate) fn ex_6_6(i: &Inputs, w: &mut Work) -> Result<()> {
         });
     }
     let theta_i = s.asin();
-    w.push(Step::new(w.t(
+    w.push(
+        Step::new(w.t(
             "Snell's law, n₁ sin θᵢ = n₂ sin θₜ, solved for the ratio of the indices:",
             "A lei de Snell, n₁ sin θᵢ = n₂ sin θₜ, resolvida para a razão dos índices:",
         ))
-.math("n₂₁ = n₂ / n₁ = sin θᵢ / sin θₜ", r"n_{21} = \frac{n_2}{n_1} = \frac{\sin\theta_i}{\sin\theta_t}")
-.with(format!(
+        .math(
+            "n₂₁ = n₂ / n₁ = sin θᵢ / sin θₜ",
+            r"n_{21} = \frac{n_2}{n_1} = \frac{\sin\theta_i}{\sin\theta_t}",
+        )
+        .with(format!(
             "{} / sin {}° = {} / {}",
             w.num(s),
             w.num(tt.to_degrees()),
             w.num(s),
             w.num(tt.sin())
         ))
-.value(Value::Number(optics::relative_index(theta_i, tt)?), ""));
+        .value(Value::Number(optics::relative_index(theta_i, tt)?), ""),
+    );
     let n21 = optics::relative_index(theta_i, tt)?;
     w.answer("n₂₁", Value::Number(n21), "");
     Ok(())
@@ -297,26 +256,42 @@ pub(crate) fn ex_6_7(i: &Inputs, w: &mut Work) -> Result<()> {
         ));
     }
     let r0 = optics::fresnel_reflectance(1.0, n, 1.0)?;
-    w.push(Step::new(w.t(
+    w.push(
+        Step::new(w.t(
             "The polished surface reflects once, at normal incidence (Fresnel):",
             "A superfície polida reflete uma vez, em incidência normal (Fresnel):",
         ))
-.math("R = ((n − 1)/(n + 1))²", r"R = \left(\frac{n-1}{n+1}\right)^2")
-.with(format!("(({} − 1)/({} + 1))²", w.num(n), w.num(n)))
-.value(Value::Number(r0), ""));
+        .math(
+            "R = ((n − 1)/(n + 1))²",
+            r"R = \left(\frac{n-1}{n+1}\right)^2",
+        )
+        .with(format!("(({} − 1)/({} + 1))²", w.num(n), w.num(n)))
+        .value(Value::Number(r0), ""),
+    );
     let r45 = optics::fresnel_reflectance(1.0, n, (PI / 4.0).cos())?;
     let rough = r45 * r45;
     w.push(Step::new(w.t("In a 90° groove the ray meets one wall at 45°, then the other at 45°, and leaves; each bounce keeps only the fraction R(45°) (Fresnel, unpolarised).", "Num sulco de 90° o raio encontra uma parede a 45°, depois a outra a 45°, e sai; cada reflexão guarda só a fração R(45°) (Fresnel, não polarizada)."))
 .math("R_rough = R(45°)²", r"R_{rough} = R(45^\circ)^2")
 .with(format!("{}²", w.num(r45)))
 .value(Value::Number(rough), ""));
-    w.push(Step::new(w.t(
+    w.push(
+        Step::new(w.t(
             "Absorption of each surface, 1 − R:",
             "Absorção de cada superfície, 1 − R:",
         ))
-.math("A_polished = 1 − R, A_rough = 1 − R_rough", r"A_{pol} = 1 - R,\quad A_{rough} = 1 - R_{rough}")
-.with(format!("1 − {} ; 1 − {}", w.num(r0), w.num(rough)))
-.value(Value::points([(absorption_labels(w).0, vec![1.0 - r0]), (absorption_labels(w).1, vec![1.0 - rough])]), ""));
+        .math(
+            "A_polished = 1 − R, A_rough = 1 − R_rough",
+            r"A_{pol} = 1 - R,\quad A_{rough} = 1 - R_{rough}",
+        )
+        .with(format!("1 − {} ; 1 − {}", w.num(r0), w.num(rough)))
+        .value(
+            Value::points([
+                (absorption_labels(w).0, vec![1.0 - r0]),
+                (absorption_labels(w).1, vec![1.0 - rough]),
+            ]),
+            "",
+        ),
+    );
     w.note(w.t(
         "Kirchhoff's law (Observation 6.4): in thermal equilibrium a surface emits, at each wavelength and direction, as much as it absorbs (emissivity = absorptivity). So the one that absorbs more also emits more.",
         "Lei de Kirchhoff (Observação 6.4): em equilíbrio térmico uma superfície emite, em cada comprimento de onda e direção, tanto quanto absorve (emissividade = absortividade). Logo a que absorve mais também emite mais.",
@@ -350,22 +325,44 @@ pub(crate) fn ex_6_8(i: &Inputs, w: &mut Work) -> Result<()> {
         "Cada fonte ilumina a face do anteparo voltada para ela, em incidência normal (cos θ = 1); a lei de Lambert dá E = I/x².",
     ));
     let x = photometry::equal_illuminance_position(i1, i2, d)?;
-    w.push(Step::new(w.t(
+    w.push(
+        Step::new(w.t(
             "Equal illuminance, I₁/x² = I₂/(D − x)², with 0 < x < D; taking square roots:",
             "Iluminâncias iguais, I₁/x² = I₂/(D − x)², com 0 < x < D; tirando raízes:",
         ))
-.math("x = D √I₁ / (√I₁ + √I₂)", r"x = \frac{D\sqrt{I_1}}{\sqrt{I_1} + \sqrt{I_2}}")
-.with(format!("{} · √{} / (√{} + √{})", w.num(d), w.num(i1), w.num(i1), w.num(i2)))
-.value(Value::Number(x), "m"));
+        .math(
+            "x = D √I₁ / (√I₁ + √I₂)",
+            r"x = \frac{D\sqrt{I_1}}{\sqrt{I_1} + \sqrt{I_2}}",
+        )
+        .with(format!(
+            "{} · √{} / (√{} + √{})",
+            w.num(d),
+            w.num(i1),
+            w.num(i1),
+            w.num(i2)
+        ))
+        .value(Value::Number(x), "m"),
+    );
     let e1 = photometry::lambert_illuminance(i1, 0.0, x)?;
     let e2 = photometry::lambert_illuminance(i2, 0.0, d - x)?;
-    w.push(Step::new(w.t(
+    w.push(
+        Step::new(w.t(
             "Check: the illuminance of each face.",
             "Verificação: a iluminância de cada face.",
         ))
-.math("E₁ = I₁/x², E₂ = I₂/(D − x)²", r"E_1 = \frac{I_1}{x^2},\quad E_2 = \frac{I_2}{(D-x)^2}")
-.with(format!("{}/{}² ; {}/{}²", w.num(i1), w.num(x), w.num(i2), w.num(d - x)))
-.value(Value::points([("E₁", vec![e1]), ("E₂", vec![e2])]), "lux"));
+        .math(
+            "E₁ = I₁/x², E₂ = I₂/(D − x)²",
+            r"E_1 = \frac{I_1}{x^2},\quad E_2 = \frac{I_2}{(D-x)^2}",
+        )
+        .with(format!(
+            "{}/{}² ; {}/{}²",
+            w.num(i1),
+            w.num(x),
+            w.num(i2),
+            w.num(d - x)
+        ))
+        .value(Value::points([("E₁", vec![e1]), ("E₂", vec![e2])]), "lux"),
+    );
     w.note(w.t(
         "The other root of the quadratic, x = D√I₁/(√I₁ − √I₂), lies outside the segment: there both sources light the same face, so it does not answer the question.",
         "A outra raiz da quadrática, x = D√I₁/(√I₁ − √I₂), fica fora do segmento: lá as duas fontes iluminam a mesma face, então não responde à pergunta.",
@@ -417,12 +414,16 @@ pub(crate) fn ex_6_9(i: &Inputs, w: &mut Work) -> Result<()> {
     let theta = (h / r).acos();
     let check = photometry::lambert_illuminance(i1, theta, r)?
         + photometry::lambert_illuminance(i2, theta, r)?;
-    w.push(Step::new(w.t(
+    w.push(
+        Step::new(w.t(
             "Check with Lambert's law for each lamp:",
             "Verificação com a lei de Lambert para cada lâmpada:",
         ))
-.math("E = I₁ cos θ / r² + I₂ cos θ / r²", r"E = \frac{I_1\cos\theta}{r^2} + \frac{I_2\cos\theta}{r^2}")
-.with(format!(
+        .math(
+            "E = I₁ cos θ / r² + I₂ cos θ / r²",
+            r"E = \frac{I_1\cos\theta}{r^2} + \frac{I_2\cos\theta}{r^2}",
+        )
+        .with(format!(
             "({} + {}) · ({}/{}) / {}²",
             w.num(i1),
             w.num(i2),
@@ -430,7 +431,8 @@ pub(crate) fn ex_6_9(i: &Inputs, w: &mut Work) -> Result<()> {
             w.num(r),
             w.num(r)
         ))
-.value(Value::Number(check), "lux"));
+        .value(Value::Number(check), "lux"),
+    );
     let s = photometry::equidistant_sources_separation(r, h, offset)?;
     w.push(Step::new(w.t("Each lamp's foot is √(r² − h² − offset²) from the foot of the perpendicular through A; the lamps are twice that apart:", "O pé de cada lâmpada está a √(r² − h² − offset²) do pé da perpendicular por A; as lâmpadas distam o dobro disso:"))
 .math("s = 2 √(r² − h² − offset²)", r"s = 2\sqrt{r^2 - h^2 - \mathrm{offset}^2}")
@@ -459,13 +461,15 @@ pub(crate) fn ex_6_16(i: &Inputs, w: &mut Work) -> Result<()> {
 .with(format!("{} / {}", w.vector(&dir.to_array()), w.num(dir.length())))
 .value(Value::Vector(unit.to_array().to_vec()), ""));
     let intensity = photometry::isotropic_intensity(phi)?;
-    w.push(Step::new(w.t(
+    w.push(
+        Step::new(w.t(
             "The flux leaves evenly through 4π sr:",
             "O fluxo sai igualmente por 4π sr:",
         ))
-.math("I = Φ / (4π)", r"I = \frac{\Phi}{4\pi}")
-.with(format!("{} / (4π)", w.num(phi)))
-.value(Value::Number(intensity), "cd"));
+        .math("I = Φ / (4π)", r"I = \frac{\Phi}{4\pi}")
+        .with(format!("{} / (4π)", w.num(phi)))
+        .value(Value::Number(intensity), "cd"),
+    );
     w.answer(
         &format!("I {}", w.vector(&dir.to_array())),
         Value::Number(intensity),

@@ -1,15 +1,15 @@
 //! Exercises 6.10–6.14: the reflection vector, Phong's model, Blinn's halfway vector (§6.3).
 
 use super::exercise::{Inputs, Kind, Spec, spec};
-use crate::report::{Step, Value, Work, formula};
+use super::steps;
 use crate::error::{Result, unit};
 use crate::local::{self, LightTerm, Material};
+use crate::report::{Step, Value, Work, formula};
 use glam::DVec3;
 
 fn v3(v: DVec3) -> Value {
     Value::Vector(v.to_array().to_vec())
 }
-
 
 pub(crate) const SPECS_6_10: &[Spec] = &[spec("N", Kind::Numbers(3)), spec("L", Kind::Numbers(3))];
 
@@ -20,23 +20,37 @@ pub(crate) fn ex_6_10(i: &Inputs, w: &mut Work) -> Result<()> {
         "Let N and L be unit vectors from the surface point, N the normal and L towards the light. The law of reflection: R lies in the plane of N and L, on the other side of N, at the same angle θ from N.",
         "Sejam N e L vetores unitários a partir do ponto, N a normal e L para a luz. A lei da reflexão: R está no plano de N e L, do outro lado de N, com o mesmo ângulo θ em relação a N.",
     ));
-    w.push(Step::new(w.t(
+    w.push(
+        Step::new(w.t(
             "Split L into its part along N (the projection) and its part across N:",
             "Decomponha L na parte ao longo de N (a projeção) e na parte transversal a N:",
         ))
-.math("L = N(N·L) + (L − N(N·L))", r"L = N(N\cdot L) + \bigl(L - N(N\cdot L)\bigr)"));
+        .math(
+            "L = N(N·L) + (L − N(N·L))",
+            r"L = N(N\cdot L) + \bigl(L - N(N\cdot L)\bigr)",
+        ),
+    );
     w.push(Step::new(w.t("Mirroring about N keeps the part along N and reverses the part across it (same angle, other side, same plane):", "Espelhar em relação a N mantém a parte ao longo de N e inverte a transversal (mesmo ângulo, outro lado, mesmo plano):"))
 .math("R = N(N·L) − (L − N(N·L))", r"R = N(N\cdot L) - \bigl(L - N(N\cdot L)\bigr)"));
-    w.push(Step::new(w.t("Collecting terms:", "Agrupando os termos:"))
-.formula(formula::REFLECTION_VECTOR));
+    w.push(
+        Step::new(w.t("Collecting terms:", "Agrupando os termos:"))
+            .formula(formula::REFLECTION_VECTOR),
+    );
     let r = local::reflection_vector(n, l)?;
-    w.push(Step::new(w.t(
+    w.push(
+        Step::new(w.t(
             "Numerical check with the given N and L:",
             "Verificação numérica com os N e L dados:",
         ))
-.formula(formula::REFLECTION_VECTOR)
-.with(format!("2 · {} · {} − {}", w.vec3(n), w.num(n.dot(l)), w.vec3(l)))
-.value(v3(r), ""));
+        .formula(formula::REFLECTION_VECTOR)
+        .with(format!(
+            "2 · {} · {} − {}",
+            w.vec3(n),
+            w.num(n.dot(l)),
+            w.vec3(l)
+        ))
+        .value(v3(r), ""),
+    );
     w.push(Step::new(w.t("Same angle with N (N·R = N·L), unit length, and in the plane of N and L ((N × L)·R = 0):", "Mesmo ângulo com N (N·R = N·L), comprimento unitário, e no plano de N e L ((N × L)·R = 0):"))
 .math("(N·R, N·L, |R|, (N × L)·R)", r"(N\cdot R,\ N\cdot L,\ |R|,\ (N\times L)\cdot R)")
 .value(Value::points([("N·R", vec![n.dot(r)]), ("N·L", vec![n.dot(l)]), ("|R|", vec![r.length()]), ("(N × L)·R", vec![n.cross(l).dot(r)])]), ""));
@@ -94,36 +108,30 @@ fn phong_cases(i: &Inputs, w: &mut Work, attenuation: Option<(f64, f64)>) -> Res
         ));
     }
     let n = unit("N", raw_n)?;
-    w.push(Step::new(w.t("Unit normal:", "Normal unitária:"))
-.math("N = n / |n|", r"N = \frac{n}{|n|}")
-.with(format!("{} / {}", w.vec3(raw_n), w.num(raw_n.length())))
-.value(v3(n), ""));
+    w.push(
+        Step::new(w.t("Unit normal:", "Normal unitária:"))
+            .math("N = n / |n|", r"N = \frac{n}{|n|}")
+            .with(format!("{} / {}", w.vec3(raw_n), w.num(raw_n.length())))
+            .value(v3(n), ""),
+    );
     let l = unit("L", f - p)?;
-    w.push(Step::new(w.t("Unit vector to the light:", "Vetor unitário para a fonte:"))
-.math("L = (F − P) / |F − P|", r"L = \frac{F - P}{|F - P|}")
-.with(format!("{} / {}", w.vec3(f - p), w.num((f - p).length())))
-.value(v3(l), ""));
+    w.push(
+        Step::new(w.t("Unit vector to the light:", "Vetor unitário para a fonte:"))
+            .math("L = (F − P) / |F − P|", r"L = \frac{F - P}{|F - P|}")
+            .with(format!("{} / {}", w.vec3(f - p), w.num((f - p).length())))
+            .value(v3(l), ""),
+    );
     let v = unit("V", o - p)?;
-    w.push(Step::new(w.t(
+    w.push(
+        Step::new(w.t(
             "Unit vector to the observer:",
             "Vetor unitário para o observador:",
         ))
-.math("V = (O − P) / |O − P|", r"V = \frac{O - P}{|O - P|}")
-.with(format!("{} / {}", w.vec3(o - p), w.num((o - p).length())))
-.value(v3(v), ""));
-    let r = local::reflection_vector(n, l)?;
-    w.push(Step::new(w.t("Diffuse cosine:", "Cosseno difuso:"))
-.math("N·L", r"N\cdot L")
-.with(format!("{} · {}", w.vec3(n), w.vec3(l)))
-.value(Value::Number(n.dot(l)), ""));
-    w.push(Step::new(w.t("Reflection vector:", "Vetor de reflexão:"))
-.formula(formula::REFLECTION_VECTOR)
-.with(format!("2 · {} · {} − {}", w.vec3(n), w.num(n.dot(l)), w.vec3(l)))
-.value(v3(r), ""));
-    w.push(Step::new(w.t("Specular cosine:", "Cosseno especular:"))
-.math("R·V", r"R\cdot V")
-.with(format!("{} · {}", w.vec3(r), w.vec3(v)))
-.value(Value::Number(r.dot(v)), ""));
+        .math("V = (O − P) / |O − P|", r"V = \frac{O - P}{|O - P|}")
+        .with(format!("{} / {}", w.vec3(o - p), w.num((o - p).length())))
+        .value(v3(v), ""),
+    );
+    steps::specular_vectors(w, n, l, v, false)?;
     let ka = i.num("ka");
     let (kd_l, kd, ks) = (i.num("kd_lambert"), i.num("kd"), i.num("ks"));
     let (nb, ns) = (i.num("n_broad"), i.num("n_sharp"));
@@ -154,10 +162,12 @@ fn phong_cases(i: &Inputs, w: &mut Work, attenuation: Option<(f64, f64)>) -> Res
     let f_at = match attenuation {
         None => 1.0,
         Some((x, f)) => {
-            w.push(Step::new(w.t("The attenuation factor:", "O fator de atenuação:"))
-.math("f_at = 1 / x²", r"f_{at} = \frac{1}{x^2}")
-.with(format!("1 / {}²", w.num(x)))
-.value(Value::Number(f), ""));
+            w.push(
+                Step::new(w.t("The attenuation factor:", "O fator de atenuação:"))
+                    .math("f_at = 1 / x²", r"f_{at} = \frac{1}{x^2}")
+                    .with(format!("1 / {}²", w.num(x)))
+                    .value(Value::Number(f), ""),
+            );
             f
         }
     };
@@ -185,15 +195,21 @@ fn phong_cases(i: &Inputs, w: &mut Work, attenuation: Option<(f64, f64)>) -> Res
     for (k, (name, m)) in cases.iter().enumerate() {
         let res = local::phong_model(m, 0.0, &light, n, v)?;
         let c = &res.lights[0];
-        w.push(Step::new(format!(
+        w.push(
+            Step::new(format!(
                 "{name} (Eq. 6.3): k_d = {}{sep}k_s = {}{sep}n = {}.",
                 w.num(m.kd),
                 w.num(m.ks),
                 w.num(m.exponent),
                 sep = w.lang.list_separator()
             ))
-.math(&format!("I_P = k_a I_A + {fat}I (k_d N·L + k_s (R·V)ⁿ)"), &format!(r"I_P = k_a I_A + {fat_tex}I\,\bigl(k_d\,N\cdot L + k_s\,(R\cdot V)^n\bigr)"))
-.with(format!(
+            .math(
+                &format!("I_P = k_a I_A + {fat}I (k_d N·L + k_s (R·V)ⁿ)"),
+                &format!(
+                    r"I_P = k_a I_A + {fat_tex}I\,\bigl(k_d\,N\cdot L + k_s\,(R\cdot V)^n\bigr)"
+                ),
+            )
+            .with(format!(
                 "{}{} · ({} · {} + {} · {}^{})",
                 if attenuation.is_some() {
                     format!("{} · ", w.num(f_at))
@@ -207,7 +223,8 @@ fn phong_cases(i: &Inputs, w: &mut Work, attenuation: Option<(f64, f64)>) -> Res
                 w.num(c.specular_cosine),
                 w.num(m.exponent)
             ))
-.value(Value::Number(res.total), ""));
+            .value(Value::Number(res.total), ""),
+        );
         w.answer(
             &format!("{} {}", w.t("case", "caso"), k + 1),
             Value::Number(res.total),
@@ -266,13 +283,19 @@ pub(crate) fn ex_6_13(i: &Inputs, w: &mut Work) -> Result<()> {
     ));
     w.push(Step::new(w.t("Coplanar case: measure signed angles from N in the common plane. L is at θ_L; its mirror R at −θ_L; V at θ_V.", "Caso coplanar: meça ângulos orientados a partir de N no plano comum. L está em θ_L; seu espelho R em −θ_L; V em θ_V."))
 .math("α = |θ_V − (−θ_L)| = |θ_V + θ_L|", r"\alpha = |\theta_V - (-\theta_L)| = |\theta_V + \theta_L|"));
-    w.push(Step::new(w.t(
+    w.push(
+        Step::new(w.t(
             "H bisects L and V, so it lies at the mean of their angles:",
             "H é a bissetriz de L e V, logo fica na média de seus ângulos:",
         ))
-.math("β = |(θ_L + θ_V)/2| = α/2", r"\beta = \left|\frac{\theta_L + \theta_V}{2}\right| = \frac{\alpha}{2}"));
+        .math(
+            "β = |(θ_L + θ_V)/2| = α/2",
+            r"\beta = \left|\frac{\theta_L + \theta_V}{2}\right| = \frac{\alpha}{2}",
+        ),
+    );
     let (a1, b1, r1, h1) = angles(n, l, i.vec3("V_coplanar"))?;
-    w.push(Step::new(format!(
+    w.push(
+        Step::new(format!(
             "{} V = {}: R = {}, H = {}.",
             w.t(
                 "Check on numbers, coplanar",
@@ -282,28 +305,49 @@ pub(crate) fn ex_6_13(i: &Inputs, w: &mut Work) -> Result<()> {
             w.vec3(r1),
             w.vec3(h1)
         ))
-.math("α = acos(R·V), β = acos(N·H)", r"\alpha = \arccos(R\cdot V),\quad \beta = \arccos(N\cdot H)")
-.with(format!(
+        .math(
+            "α = acos(R·V), β = acos(N·H)",
+            r"\alpha = \arccos(R\cdot V),\quad \beta = \arccos(N\cdot H)",
+        )
+        .with(format!(
             "α = {}°, 2β = {}°",
             w.num(a1.to_degrees()),
             w.num(2.0 * b1.to_degrees())
         ))
-.value(Value::points([("α", vec![a1.to_degrees()]), ("2β", vec![2.0 * b1.to_degrees()])]), "°"));
+        .value(
+            Value::points([
+                ("α", vec![a1.to_degrees()]),
+                ("2β", vec![2.0 * b1.to_degrees()]),
+            ]),
+            "°",
+        ),
+    );
     let (a2, b2, r2, h2) = angles(n, l, i.vec3("V_skew"))?;
-    w.push(Step::new(format!(
+    w.push(
+        Step::new(format!(
             "{} V = {}: R = {}, H = {}.",
             w.t("Not coplanar, with", "Não coplanar, com"),
             w.vec3(i.vec3("V_skew")),
             w.vec3(r2),
             w.vec3(h2)
         ))
-.math("α = acos(R·V), β = acos(N·H)", r"\alpha = \arccos(R\cdot V),\quad \beta = \arccos(N\cdot H)")
-.with(format!(
+        .math(
+            "α = acos(R·V), β = acos(N·H)",
+            r"\alpha = \arccos(R\cdot V),\quad \beta = \arccos(N\cdot H)",
+        )
+        .with(format!(
             "α = {}°, 2β = {}°",
             w.num(a2.to_degrees()),
             w.num(2.0 * b2.to_degrees())
         ))
-.value(Value::points([("α", vec![a2.to_degrees()]), ("2β", vec![2.0 * b2.to_degrees()])]), "°"));
+        .value(
+            Value::points([
+                ("α", vec![a2.to_degrees()]),
+                ("2β", vec![2.0 * b2.to_degrees()]),
+            ]),
+            "°",
+        ),
+    );
     w.note(w.t(
         "Out of the plane, the angle between R and V and the angle between N and H are measured in different planes, and the equality fails; it holds only approximately for small angles.",
         "Fora do plano, o ângulo entre R e V e o ângulo entre N e H são medidos em planos diferentes, e a igualdade falha; vale só aproximadamente para ângulos pequenos.",
@@ -323,7 +367,10 @@ pub(crate) fn ex_6_13(i: &Inputs, w: &mut Work) -> Result<()> {
     );
     w.answer(
         &w.t("α, 2β (not coplanar)", "α, 2β (não coplanares)"),
-        Value::points([("α", vec![a2.to_degrees()]), ("2β", vec![2.0 * b2.to_degrees()])]),
+        Value::points([
+            ("α", vec![a2.to_degrees()]),
+            ("2β", vec![2.0 * b2.to_degrees()]),
+        ]),
         "°",
     );
     Ok(())
@@ -351,13 +398,20 @@ pub(crate) fn ex_6_14(i: &Inputs, w: &mut Work) -> Result<()> {
         "Com a fonte e o observador muito distantes, L e V são os mesmos em todos os pontos da superfície (Observação 6.7).",
     ));
     let h = local::halfway_vector(l, v)?;
-    w.push(Step::new(w.t(
+    w.push(
+        Step::new(w.t(
             "So H depends only on L and V: it is computed once for the whole scene.",
             "Então H depende só de L e V: é calculado uma vez para toda a cena.",
         ))
-.formula(formula::HALF_VECTOR)
-.with(format!("({} + {}) / {}", w.vec3(l), w.vec3(v), w.num((l + v).length())))
-.value(v3(h), ""));
+        .formula(formula::HALF_VECTOR)
+        .with(format!(
+            "({} + {}) / {}",
+            w.vec3(l),
+            w.vec3(v),
+            w.num((l + v).length())
+        ))
+        .value(v3(h), ""),
+    );
     let (n1, n2) = (
         DVec3::new(0.0, 0.2, 1.0).normalize(),
         DVec3::new(0.3, -0.1, 1.0).normalize(),
@@ -377,7 +431,8 @@ pub(crate) fn ex_6_14(i: &Inputs, w: &mut Work) -> Result<()> {
 .math("Phong: 7 × + 5 +;  Blinn: 3 × + 2 +", r"\text{Phong: } 7\times + 5+;\quad \text{Blinn: } 3\times + 2+")
 .value(Value::points([("Phong (×, +)", vec![phong_mul, phong_add]), ("Blinn (×, +)", vec![blinn_mul, blinn_add])]), ""));
     let saved = (phong_mul + phong_add - blinn_mul - blinn_add) * points;
-    w.push(Step::new(format!(
+    w.push(
+        Step::new(format!(
             "{} {} {}",
             w.t("Over", "Em"),
             w.num(points),
@@ -386,9 +441,13 @@ pub(crate) fn ex_6_14(i: &Inputs, w: &mut Work) -> Result<()> {
                 "pontos o vetor bissetor economiza:"
             )
         ))
-.math("(12 − 5) × points", r"(12 - 5)\times\text{points}")
-.with(format!("7 × {}", w.num(points)))
-.value(Value::Number(saved), w.t("operations", "operações").as_str()));
+        .math("(12 − 5) × points", r"(12 - 5)\times\text{points}")
+        .with(format!("7 × {}", w.num(points)))
+        .value(
+            Value::Number(saved),
+            w.t("operations", "operações").as_str(),
+        ),
+    );
     w.note(w.t(
         "When the light or the viewer is near, L or V changes from point to point and H must be recomputed too (an addition and a normalisation, with a square root): the advantage is lost.",
         "Quando a fonte ou o observador está próximo, L ou V muda de ponto a ponto e H também precisa ser recalculado (uma soma e uma normalização, com raiz quadrada): a vantagem se perde.",

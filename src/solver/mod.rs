@@ -29,6 +29,7 @@ mod geometry;
 mod global;
 mod light;
 mod local;
+mod steps;
 
 use crate::error::{Error, Result};
 use crate::report::{GivenLine, Lang, Solution, Value, Work};
@@ -130,10 +131,16 @@ pub fn builtin(id: &str) -> Result<Exercise> {
 /// ```
 pub fn solve(exercise: &Exercise, lang: Lang) -> Result<Solution> {
     let e = entry(&exercise.id)?;
-    exercise.check(e.specs)?;
+    run(exercise, e.specs, e.solve, lang)
+}
+
+/// Checks `exercise` against `specs`, runs `solve` on it and gathers the solution: the path
+/// that the exercises and `luz calc` share.
+fn run(exercise: &Exercise, specs: &[Spec], solve: SolveFn, lang: Lang) -> Result<Solution> {
+    exercise.check(specs)?;
     let inputs = Inputs::new(exercise);
     let mut w = Work::new(lang);
-    (e.solve)(&inputs, &mut w)?;
+    solve(&inputs, &mut w)?;
     let mut s = w.finish(
         &exercise.id,
         exercise.title.get(lang).to_string(),

@@ -30,11 +30,10 @@ impl Recorder for Explanation {
         let w = &self.work;
         let lang = w.lang;
         let step = match event {
-            Event::Background { colour } => Step::new(w.t(
-                "no object: the background",
-                "nenhum objeto: o fundo",
-            ))
-            .value(rgb(colour), ""),
+            Event::Background { colour } => {
+                Step::new(w.t("no object: the background", "nenhum objeto: o fundo"))
+                    .value(rgb(colour), "")
+            }
             Event::Hit {
                 object,
                 material,
@@ -85,7 +84,10 @@ impl Recorder for Explanation {
                 lang.pick("specular", "especular"),
                 w.num(specular)
             ))
-            .math("(k_d (N·L) C + k_s f_s) I", r"(k_d (N\cdot L) C + k_s f_s) I")
+            .math(
+                "(k_d (N·L) C + k_s f_s) I",
+                r"(k_d (N\cdot L) C + k_s f_s) I",
+            )
             .value(rgb(term), ""),
             Event::Weights {
                 n1,
