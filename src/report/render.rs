@@ -182,7 +182,7 @@ fn text_lines(v: &Value, unit: &str, lang: Lang) -> Vec<String> {
     match v {
         Value::Points(p) => p
             .iter()
-            .map(|l| with_unit(format!("{} = {}", l.label, lang.vector(&l.value)), v, unit))
+            .map(|l| with_unit(l.text(lang), v, unit))
             .collect(),
         Value::Matrix(rows) => {
             let cells: Vec<Vec<String>> = rows
@@ -419,7 +419,7 @@ fn md_value(v: &Value, unit: &str, lang: Lang, indent: &str, lead: &str) -> Stri
             .map(|l| {
                 format!(
                     "{indent}- **{}**\n",
-                    with_unit(format!("{} = {}", l.label, lang.vector(&l.value)), v, unit)
+                    with_unit(l.text(lang), v, unit)
                 )
             })
             .collect(),
@@ -647,7 +647,7 @@ fn latex_value(v: &Value, unit: &str, lang: Lang, lead: &str) -> String {
                     r"$ {}$ \textbf{{{}}}",
                     if lead.is_empty() { "" } else { "=" },
                     latex_escape(&with_unit(
-                        format!("{} = {}", l.label, lang.vector(&l.value)),
+                        l.text(lang),
                         v,
                         unit
                     ))

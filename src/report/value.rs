@@ -13,6 +13,25 @@ pub struct Labelled {
     pub value: Vec<f64>,
 }
 
+impl Labelled {
+    /// `label = value`: a single number bare, several as a vector.
+    ///
+    /// ```
+    /// use luz::report::{Lang, Labelled};
+    /// let t = Labelled { label: "t₁".into(), value: vec![0.5] };
+    /// assert_eq!(t.text(Lang::Pt), "t₁ = 0,5");
+    /// let p = Labelled { label: "P".into(), value: vec![0.5, 1.0] };
+    /// assert_eq!(p.text(Lang::En), "P = (0.5, 1)");
+    /// ```
+    #[must_use]
+    pub fn text(&self, lang: Lang) -> String {
+        match self.value.as_slice() {
+            [x] => format!("{} = {}", self.label, lang.num(*x)),
+            v => format!("{} = {}", self.label, lang.vector(v)),
+        }
+    }
+}
+
 /// A step's or an answer's value. In JSON (untagged): a number, an array of numbers, an array
 /// of `{ "label", "value" }` objects, an array of rows, a string, or null.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -108,7 +127,7 @@ impl Value {
             Value::Vector(v) => lang.vector(v),
             Value::Points(p) => p
                 .iter()
-                .map(|l| format!("{} = {}", l.label, lang.vector(&l.value)))
+                .map(|l| l.text(lang))
                 .collect::<Vec<_>>()
                 .join(lang.pick(", ", "; ")),
             Value::Matrix(m) => format!(

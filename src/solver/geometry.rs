@@ -227,9 +227,13 @@ pub(crate) fn ex_6_20(i: &Inputs, w: &mut Work) -> Result<()> {
             "a = d·d,  b = f·d,  c = f·f − r²",
             r"a = \vec d\cdot\vec d,\quad b = f\cdot\vec d,\quad c = f\cdot f - r^2",
         )
-        .with(format!("f = {}", w.vec3(f)))
         .value(
-            Value::points([("a", vec![a]), ("b", vec![b]), ("c", vec![c])]),
+            Value::points([
+                ("f", f.to_array().to_vec()),
+                ("a", vec![a]),
+                ("b", vec![b]),
+                ("c", vec![c]),
+            ]),
             "",
         ),
     );

@@ -5,7 +5,18 @@
 use super::{Event, RayCounts, Recorder};
 use crate::error::Result;
 use crate::report::{Lang, Solution, Step, Value, Work, formula};
-use crate::trace::scene::Scene;
+use crate::trace::scene::{Scene, Shape};
+
+/// What the explanation calls an object of this shape.
+fn shape_name(shape: &Shape, lang: Lang) -> &'static str {
+    match shape {
+        Shape::Sphere(_) => lang.pick("sphere", "a esfera"),
+        Shape::Plane { .. } => lang.pick("plane", "o plano"),
+        Shape::Triangle(_) => lang.pick("triangle", "o triângulo"),
+        Shape::Quadric(..) => lang.pick("quadric", "a quádrica"),
+        Shape::Torus(..) => lang.pick("torus", "o toro"),
+    }
+}
 
 fn rgb(c: [f64; 3]) -> Value {
     Value::Vector(c.to_vec())
@@ -36,14 +47,16 @@ impl Recorder for Explanation {
             }
             Event::Hit {
                 object,
+                shape,
                 material,
                 t,
                 point,
                 normal,
                 front_face,
             } => Step::new(format!(
-                "{} {object} ({material}) {} t = {}, P = {}, N = {}{}",
+                "{} {} {object} ({material}) {} t = {}, P = {}, N = {}{}",
                 lang.pick("hit", "atinge"),
+                shape_name(shape, lang),
                 lang.pick("at", "em"),
                 w.num(t),
                 w.vec3(point),

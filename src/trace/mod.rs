@@ -132,7 +132,8 @@ pub(crate) enum Event<'a> {
     Background { colour: [f64; 3] },
     /// The nearest hit.
     Hit {
-        object: &'a str,
+        object: usize,
+        shape: &'a Shape,
         material: &'a str,
         t: f64,
         point: DVec3,
@@ -352,7 +353,8 @@ impl Scene {
         rec.record(
             depth,
             Event::Hit {
-                object: &self.objects[hit.object].label,
+                object: hit.object,
+                shape: &self.objects[hit.object].shape,
                 material: &m.name,
                 t: hit.t,
                 point: hit.point,

@@ -334,8 +334,6 @@ pub enum Shape {
 /// A built object: its shape and its material's index.
 #[derive(Debug, Clone)]
 pub struct Object {
-    /// A label for `--explain` (`sphere 2`).
-    pub label: String,
     /// The surface.
     pub shape: Shape,
     /// Index into [`Scene::materials`].
@@ -611,13 +609,12 @@ impl SceneSpec {
                     )),
                 }
             };
-            let (label, shape, material) = match o {
+            let (shape, material) = match o {
                 ObjectSpec::Sphere {
                     center,
                     radius,
                     material,
                 } => (
-                    format!("sphere {k}"),
                     Shape::Sphere(Sphere::new(*center, *radius).map_err(wrap)?),
                     find(&loc, material)?,
                 ),
@@ -648,7 +645,6 @@ impl SceneSpec {
                         }
                     };
                     (
-                        format!("plane {k}"),
                         Shape::Plane {
                             point: *point,
                             normal: n,
@@ -668,7 +664,6 @@ impl SceneSpec {
                         ));
                     }
                     (
-                        format!("triangle {k}"),
                         Shape::Triangle([*a, *b, *c]),
                         find(&loc, material)?,
                     )
@@ -709,7 +704,6 @@ impl SceneSpec {
                         }
                     };
                     (
-                        format!("quadric {k}"),
                         Shape::Quadric(quadric, bx(clip, "clip")?),
                         find(&loc, material)?,
                     )
@@ -726,14 +720,12 @@ impl SceneSpec {
                         return Err(invalid(loc, "expected a finite centre and minor < major"));
                     }
                     (
-                        format!("torus {k}"),
                         Shape::Torus(*center, big, small),
                         find(&loc, material)?,
                     )
                 }
             };
             objects.push(Object {
-                label,
                 shape,
                 material,
             });
