@@ -4,6 +4,7 @@
 
 use crate::error::{Error, Result, in_range};
 use crate::intersect::Ray;
+use crate::report::Texts;
 use glam::{DMat4, DVec3, DVec4};
 use serde::{Deserialize, Serialize};
 
@@ -68,22 +69,42 @@ impl Camera {
     /// ```
     pub fn validate(&self) -> Result<()> {
         if !(self.position.is_finite() && self.look_at.is_finite() && self.up.is_finite()) {
-            return Err(Error::Invalid {
-                location: "camera".into(),
-                problem: "position, look_at and up must be finite".into(),
-            });
+            return Err(Error::invalid(
+                "camera",
+                Texts::by(|l| {
+                    l.pick(
+                        "position, look_at and up must be finite",
+                        "position, look_at e up devem ser finitos",
+                    )
+                    .into()
+                }),
+            ));
         }
         let forward = (self.look_at - self.position)
             .try_normalize()
-            .ok_or(Error::Invalid {
-                location: "camera".into(),
-                problem: "look_at is the camera's own position".into(),
+            .ok_or_else(|| {
+                Error::invalid(
+                    "camera.look_at",
+                    Texts::by(|l| {
+                        l.pick(
+                            "is the camera's own position",
+                            "é a própria posição da câmera",
+                        )
+                        .into()
+                    }),
+                )
             })?;
         if forward.cross(self.up).length_squared() < 1e-20 * self.up.length_squared() {
-            return Err(Error::Invalid {
-                location: "camera.up".into(),
-                problem: "up is zero or parallel to the view direction".into(),
-            });
+            return Err(Error::invalid(
+                "camera.up",
+                Texts::by(|l| {
+                    l.pick(
+                        "is zero or parallel to the view direction",
+                        "é nulo ou paralelo à direção de visão",
+                    )
+                    .into()
+                }),
+            ));
         }
         in_range("vfov", self.vfov, 1e-6, 180.0 - 1e-6, "degrees in (0, 180)")?;
         crate::image::Image::new(self.width, self.height).map(|_| ())

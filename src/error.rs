@@ -2,8 +2,10 @@
 //!
 //! Every fallible function of luz returns [`Result<T>`](Result). The error names the input
 //! (as the formula names it: `n1`, `theta`, `N`) and, where there is one, the value that was
-//! refused, so a command-line front end can print a message that says what to fix.
+//! refused, so a command-line front end can print a message that says what to fix. Its
+//! [`Display`](fmt::Display) is English; [`Error::message`] gives it in either language.
 
+use crate::report::Texts;
 use std::fmt;
 
 /// What went wrong with an input. Every variant names the offending input.
@@ -32,33 +34,29 @@ pub enum Error {
     /// A part of a larger input (a patch of a room, an object of a scene, a field of an
     /// exercise file) that is wrong, named by where it is.
     Invalid {
-        /// Where: `quad 3 ("left wall")`, `patch 17`, `objects[2].radius`.
-        location: String,
-        /// What is wrong with it, and what is accepted.
-        problem: String,
+        /// Where: `quad 3 ("left wall")`, `patch 17`, `objects[2].radius`, in both languages.
+        location: Texts,
+        /// What is wrong with it, and what is accepted, in both languages.
+        problem: Texts,
     },
 }
 
 /// The result type of every fallible function in luz.
 pub type Result<T> = std::result::Result<T, Error>;
 
+impl Error {
+    /// An [`Error::Invalid`] at `location` (a field, a flag, a patch) with `problem`.
+    pub(crate) fn invalid(location: impl Into<Texts>, problem: impl Into<Texts>) -> Error {
+        Error::Invalid {
+            location: location.into(),
+            problem: problem.into(),
+        }
+    }
+}
+
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Error::Domain {
-                name,
-                value,
-                expected,
-            } => write!(f, "{name} = {value} is out of range: expected {expected}"),
-            Error::ZeroVector { name } => {
-                write!(
-                    f,
-                    "{name} has no direction: expected a finite, non-zero vector"
-                )
-            }
-            Error::Degenerate { what } => write!(f, "degenerate input: {what}"),
-            Error::Invalid { location, problem } => write!(f, "{location}: {problem}"),
-        }
+        f.write_str(&self.message(crate::report::Lang::En))
     }
 }
 

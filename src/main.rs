@@ -16,15 +16,16 @@ use cli::{Failure, Format};
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// Language of the output and of the messages (default: from LC_ALL, LC_MESSAGES or LANG;
+    /// pt… gives Portuguese, C and POSIX English).
+    #[arg(long, value_enum, global = true)]
+    lang: Option<LangChoice>,
 }
 
 #[derive(Subcommand, Debug)]
 enum Command {
     /// List the chapter's exercises.
-    List {
-        #[command(flatten)]
-        lang: LangArg,
-    },
+    List,
     /// Solve exercises step by step.
     Solve {
         /// Exercise ids (6.1 … 6.22).
@@ -140,20 +141,10 @@ enum Command {
 }
 
 #[derive(clap::Args, Debug)]
-struct LangArg {
-    /// Language (default: from LC_ALL, LC_MESSAGES or LANG; pt_BR gives Portuguese).
-    #[arg(long, value_enum)]
-    lang: Option<LangChoice>,
-}
-
-#[derive(clap::Args, Debug)]
 struct OutArgs {
     /// Output format.
     #[arg(long, value_enum, default_value_t = SolveFormat::Text)]
     format: SolveFormat,
-    /// Language (default: from LC_ALL, LC_MESSAGES or LANG; pt_BR gives Portuguese).
-    #[arg(long, value_enum)]
-    lang: Option<LangChoice>,
 }
 
 #[derive(clap::ValueEnum, Clone, Copy, Debug)]
@@ -179,10 +170,6 @@ impl OutArgs {
             SolveFormat::Latex => Format::Latex,
             SolveFormat::Json => Format::Json,
         }
-    }
-
-    fn lang(&self) -> luz::report::Lang {
-        lang(self.lang)
     }
 }
 
@@ -246,31 +233,37 @@ enum Study {
 }
 
 fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
+    let args: Vec<std::ffi::OsString> = std::env::args_os().collect();
+    let message_lang = cli::error_language(&args);
+    let cli = match Cli::try_parse_from(&args) {
         Ok(cli) => cli,
         Err(e) => {
             // Help and version go to stdout with exit 0; usage errors to stderr with exit 2.
-            let code = if e.use_stderr() { 2 } else { 0 };
-            let _ = e.print();
-            return ExitCode::from(code);
+            if !e.use_stderr() {
+                let _ = e.print();
+                return ExitCode::SUCCESS;
+            }
+            eprint!("{}", cli::usage_message(&e, message_lang));
+            return ExitCode::from(2);
         }
     };
+    let lang = lang(cli.lang);
     let result: Result<String, Failure> = match cli.command {
-        Command::List { lang: l } => cli::solver::list(lang(l.lang)),
+        Command::List => cli::solver::list(lang),
         Command::Solve {
             ids,
             all,
             file,
             sets,
             out,
-        } => cli::solver::solve_cmd(&ids, all, file.as_deref(), &sets, out.format(), out.lang()),
-        Command::Key { out } => cli::solver::key(out.format(), out.lang()),
+        } => cli::solver::solve_cmd(&ids, all, file.as_deref(), &sets, out.format(), lang),
+        Command::Key { out } => cli::solver::key(out.format(), lang),
         Command::Calc {
             formula,
             args,
             list,
             out,
-        } => cli::solver::calc_cmd(formula.as_deref(), &args, list, out.format(), out.lang()),
+        } => cli::solver::calc_cmd(formula.as_deref(), &args, list, out.format(), lang),
         Command::Trace {
             scene,
             output,
@@ -295,7 +288,7 @@ fn main() -> ExitCode {
             stats,
             explain,
             format: out.format(),
-            lang: out.lang(),
+            lang,
         }),
         Command::Completions { shell } => {
             let mut buf = Vec::new();
@@ -339,9 +332,16 @@ fn main() -> ExitCode {
             exposure,
         } => {
             if let Some(e) = exposure.filter(|e| !(e.is_finite() && *e > 0.0)) {
-                Err(Failure(format!(
-                    "--exposure = {e}: expected a finite number > 0"
-                )))
+                Err(Failure::by(|l| {
+                    format!(
+                        "--exposure = {}: {}",
+                        l.num(e),
+                        l.pick(
+                            "expected a finite number > 0",
+                            "esperado um número finito > 0"
+                        )
+                    )
+                }))
             } else {
                 cli::radiosity::run(&cli::radiosity::Args {
                     room,
@@ -374,8 +374,8 @@ fn main() -> ExitCode {
             let _ = out.write_all(text.as_bytes()).and_then(|_| out.flush());
             ExitCode::SUCCESS
         }
-        Err(Failure(message)) => {
-            eprintln!("luz: {message}");
+        Err(failure) => {
+            eprintln!("luz: {}", failure.message(lang));
             ExitCode::from(2)
         }
     }

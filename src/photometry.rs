@@ -334,13 +334,22 @@ pub fn equidistant_source_distance(
     let e = positive("E", illuminance)?;
     let r = (i * h / e).cbrt();
     if r < h {
-        return Err(crate::Error::Invalid {
-            location: "E".into(),
-            problem: format!(
-                "= {e} lux is more than the sources give anywhere on the floor (at most {:.6} lux, right below them)",
-                i / (h * h)
-            ),
-        });
+        let most = i / (h * h);
+        return Err(crate::Error::invalid(
+            "E",
+            crate::report::Texts::by(|l| match l {
+                crate::report::Lang::En => format!(
+                    "= {} lux is more than the sources give anywhere on the floor (at most {} lux, right below them)",
+                    l.num(e),
+                    l.num(most)
+                ),
+                crate::report::Lang::Pt => format!(
+                    "= {} lux é mais do que as fontes dão em qualquer ponto do piso (no máximo {} lux, logo abaixo delas)",
+                    l.num(e),
+                    l.num(most)
+                ),
+            }),
+        ));
     }
     Ok(r)
 }
@@ -361,10 +370,21 @@ pub fn equidistant_sources_separation(distance: f64, height: f64, offset: f64) -
     let o = non_negative("offset", offset.abs())?;
     let half2 = r * r - h * h - o * o;
     if half2 < 0.0 {
-        return Err(crate::Error::Invalid {
-            location: "offset".into(),
-            problem: format!("= {offset} m puts A farther than r = {r} m from the lamps"),
-        });
+        return Err(crate::Error::invalid(
+            "offset",
+            crate::report::Texts::by(|l| match l {
+                crate::report::Lang::En => format!(
+                    "= {} m puts A farther than r = {} m from the lamps",
+                    l.num(offset),
+                    l.num(r)
+                ),
+                crate::report::Lang::Pt => format!(
+                    "= {} m põe A mais longe das lâmpadas do que r = {} m",
+                    l.num(offset),
+                    l.num(r)
+                ),
+            }),
+        ));
     }
     Ok(2.0 * half2.sqrt())
 }

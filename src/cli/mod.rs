@@ -7,6 +7,9 @@ pub mod study;
 pub mod trace;
 
 use clap::ValueEnum;
+use luz::report::messages::io_problem;
+use luz::report::{Lang, Texts};
+use std::path::Path;
 
 /// Output formats shared by the commands.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -17,32 +20,125 @@ pub enum Format {
     Json,
 }
 
-/// A command's failure: a one-line message for stderr (the process exits with code 2).
+/// A command's failure: a one-line message for stderr, in both languages (the process exits
+/// with code 2).
 #[derive(Debug)]
-pub struct Failure(pub String);
+pub struct Failure(pub Texts);
+
+impl Failure {
+    /// A failure with its English and Portuguese messages.
+    pub fn new(en: impl Into<String>, pt: impl Into<String>) -> Self {
+        Failure(Texts {
+            en: en.into(),
+            pt: pt.into(),
+        })
+    }
+
+    /// A failure whose message `write` gives in each language.
+    pub fn by(write: impl Fn(Lang) -> String) -> Self {
+        Failure(Texts::by(write))
+    }
+
+    /// A library error about the file at `path`.
+    pub fn in_file(path: &Path, e: luz::Error) -> Self {
+        Failure::by(|l| format!("{}: {}", path.display(), e.message(l)))
+    }
+
+    /// A file that cannot be read (`what`: "scene file", "arquivo da cena").
+    pub fn unreadable(what: (&str, &str), path: &Path, e: &std::io::Error) -> Self {
+        let why = io_problem(e);
+        Failure::by(|l| {
+            format!(
+                "{} {} {}: {}",
+                l.pick("cannot read", "não foi possível ler"),
+                l.pick(what.0, what.1),
+                path.display(),
+                why.get(l)
+            )
+        })
+    }
+
+    /// The message in `lang`.
+    pub fn message(&self, lang: Lang) -> &str {
+        self.0.get(lang)
+    }
+}
 
 impl From<luz::Error> for Failure {
     fn from(e: luz::Error) -> Self {
-        Failure(e.to_string())
+        Failure::by(|l| e.message(l))
     }
 }
 
 impl From<serde_json::Error> for Failure {
     fn from(e: serde_json::Error) -> Self {
-        Failure(format!("could not write JSON: {e}"))
+        Failure::new(
+            format!("could not write JSON: {e}"),
+            format!("não foi possível escrever o JSON: {e}"),
+        )
+    }
+}
+
+/// The image formats `-o` writes, chosen by the file's extension.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ImageFormat {
+    /// `.png`.
+    Png,
+    /// `.ppm` (binary P6).
+    Ppm,
+}
+
+impl ImageFormat {
+    /// The format `path` names by its extension (`.png` or `.ppm`, any case); any other
+    /// extension, or none, is refused, naming it.
+    pub fn of(path: &Path) -> Result<Self, Failure> {
+        let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
+        match ext.to_ascii_lowercase().as_str() {
+            "png" => Ok(ImageFormat::Png),
+            "ppm" => Ok(ImageFormat::Ppm),
+            _ => Err(Failure::by(|l| {
+                let shown = if ext.is_empty() {
+                    l.pick("no extension", "sem extensão").to_string()
+                } else {
+                    format!(".{ext}")
+                };
+                format!(
+                    "-o {}: {shown}; {}",
+                    path.display(),
+                    l.pick(
+                        "luz writes .png or .ppm images",
+                        "o luz grava imagens .png ou .ppm"
+                    )
+                )
+            })),
+        }
+    }
+
+    /// `image` encoded in this format at `exposure`.
+    pub fn encode(self, image: &luz::image::Image, exposure: f64) -> Result<Vec<u8>, Failure> {
+        Ok(match self {
+            ImageFormat::Png => image.encode_png(exposure)?,
+            ImageFormat::Ppm => image.encode_ppm(exposure),
+        })
     }
 }
 
 /// Writes `bytes` to `path` atomically: to a temporary file beside it, then renamed over it, so
 /// an interrupted write never leaves a half-written file at `path`.
-pub fn write_atomically(path: &std::path::Path, bytes: &[u8]) -> Result<(), Failure> {
+pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), Failure> {
     let dir = path
         .parent()
         .filter(|d| !d.as_os_str().is_empty())
-        .unwrap_or(std::path::Path::new("."));
-    let name = path
-        .file_name()
-        .ok_or_else(|| Failure(format!("{} is not a file name", path.display())))?;
+        .unwrap_or(Path::new("."));
+    let name = path.file_name().ok_or_else(|| {
+        Failure::by(|l| {
+            format!(
+                "{} {}",
+                path.display(),
+                l.pick("is not a file name", "não é um nome de arquivo")
+            )
+        })
+    })?;
     let tmp = dir.join(format!(
         ".{}.{}.tmp",
         name.to_string_lossy(),
@@ -51,7 +147,109 @@ pub fn write_atomically(path: &std::path::Path, bytes: &[u8]) -> Result<(), Fail
     let result = std::fs::write(&tmp, bytes).and_then(|_| std::fs::rename(&tmp, path));
     if let Err(e) = result {
         let _ = std::fs::remove_file(&tmp);
-        return Err(Failure(format!("cannot write {}: {e}", path.display())));
+        let why = io_problem(&e);
+        return Err(Failure::by(|l| {
+            format!(
+                "{} {}: {}",
+                l.pick("cannot write", "não foi possível gravar"),
+                path.display(),
+                why.get(l)
+            )
+        }));
     }
     Ok(())
+}
+
+/// The language for messages before the arguments are parsed: `--lang X` (or `--lang=X`)
+/// among them, else the locale variables.
+pub fn error_language(args: &[std::ffi::OsString]) -> Lang {
+    let mut it = args.iter().filter_map(|a| a.to_str());
+    while let Some(a) = it.next() {
+        let value = match a.strip_prefix("--lang=") {
+            Some(v) => Some(v),
+            None if a == "--lang" => it.next(),
+            None => None,
+        };
+        match value {
+            Some("pt") => return Lang::Pt,
+            Some("en") => return Lang::En,
+            _ => {}
+        }
+    }
+    solver::language(None)
+}
+
+/// A usage error from clap in `lang`: clap's own message in English; in Portuguese, the same
+/// facts (the argument, the value, the accepted values, the suggestion) in Portuguese.
+pub fn usage_message(e: &clap::Error, lang: Lang) -> String {
+    use clap::error::{ContextKind as C, ContextValue as V, ErrorKind as K};
+    if lang == Lang::En {
+        return e.render().to_string();
+    }
+    let get = |k: C| -> String {
+        match e.get(k) {
+            Some(V::String(s)) => s.clone(),
+            Some(V::Strings(v)) => v.join(", "),
+            Some(V::StyledStr(s)) => s.to_string(),
+            Some(V::StyledStrs(v)) => v
+                .iter()
+                .map(|s| s.to_string())
+                .collect::<Vec<_>>()
+                .join(", "),
+            Some(V::Number(n)) => n.to_string(),
+            _ => String::new(),
+        }
+    };
+    let arg = get(C::InvalidArg);
+    let value = get(C::InvalidValue);
+    let valid = get(C::ValidValue);
+    let suggested = {
+        let s = get(C::SuggestedArg);
+        if s.is_empty() {
+            get(C::SuggestedSubcommand)
+        } else {
+            s
+        }
+    };
+    let mut out = match e.kind() {
+        K::InvalidValue => format!("valor inválido {value:?} para {arg}"),
+        K::ValueValidation => {
+            let why = std::error::Error::source(e)
+                .map(|s| s.to_string())
+                .unwrap_or_default();
+            let why = if why.contains("is not in") {
+                format!(
+                    " (fora do intervalo aceito: {})",
+                    why.rsplit("is not in ").next().unwrap_or("")
+                )
+            } else if why.is_empty() {
+                String::new()
+            } else {
+                " (não é um número válido)".into()
+            };
+            format!("valor inválido {value:?} para {arg}{why}")
+        }
+        K::UnknownArgument => format!("argumento inesperado {arg:?}"),
+        K::InvalidSubcommand => format!("comando desconhecido {:?}", get(C::InvalidSubcommand)),
+        K::MissingRequiredArgument => format!("faltam argumentos obrigatórios: {arg}"),
+        K::MissingSubcommand | K::DisplayHelpOnMissingArgumentOrSubcommand => {
+            "falta o comando (list, solve, key, calc, trace, radiosity, study, completions)".into()
+        }
+        K::ArgumentConflict => {
+            let other = get(C::PriorArg);
+            format!("o argumento {arg} não pode ser usado com {other}")
+        }
+        K::TooManyValues => format!("valor a mais {value:?} para {arg}"),
+        K::TooFewValues | K::WrongNumberOfValues => format!("número errado de valores para {arg}"),
+        K::NoEquals => format!("{arg} precisa de um valor com '='"),
+        K::InvalidUtf8 => "um argumento não é texto UTF-8".into(),
+        _ => "argumentos inválidos".into(),
+    };
+    if !valid.is_empty() {
+        out += &format!("; valores possíveis: {valid}");
+    }
+    if !suggested.is_empty() {
+        out += &format!("; talvez {suggested}?");
+    }
+    format!("erro: {out}\n\nPara mais informações, tente '--help'.\n")
 }

@@ -1,6 +1,6 @@
 //! `luz radiosity ROOM.json`: build, compute form factors, solve, print, and optionally render.
 
-use super::{Failure, Format, write_atomically};
+use super::{Failure, Format, ImageFormat, write_atomically};
 use luz::radiosity::solve::SolveOptions;
 use luz::radiosity::{FormFactorMethod, Room, RoomSolution, RoomSpec, Solver};
 use serde::Serialize;
@@ -54,17 +54,15 @@ struct Out<'a> {
 /// Reads the room file; every failure names the file.
 pub fn load(path: &std::path::Path, subdivision: Option<usize>) -> Result<Room, Failure> {
     let text = std::fs::read_to_string(path)
-        .map_err(|e| Failure(format!("cannot read room file {}: {e}", path.display())))?;
-    let mut spec =
-        RoomSpec::from_json(&text).map_err(|e| Failure(format!("{}: {e}", path.display())))?;
+        .map_err(|e| Failure::unreadable(("room file", "o arquivo da sala"), path, &e))?;
+    let mut spec = RoomSpec::from_json(&text).map_err(|e| Failure::in_file(path, e))?;
     if let Some(s) = subdivision {
         spec.subdivision = s;
         for q in &mut spec.quads {
             q.subdivision = None;
         }
     }
-    spec.build()
-        .map_err(|e| Failure(format!("{}: {e}", path.display())))
+    spec.build().map_err(|e| Failure::in_file(path, e))
 }
 
 /// The exposure that maps the brightest non-emitting patch to white.
@@ -81,6 +79,7 @@ fn auto_exposure(room: &Room, sol: &RoomSolution) -> f64 {
 
 /// Runs the command.
 pub fn run(a: &Args) -> Result<String, Failure> {
+    let image_format = a.output.as_deref().map(ImageFormat::of).transpose()?;
     let room = load(&a.room, a.subdivision)?;
     let opts = SolveOptions {
         tolerance: a.tolerance,
@@ -93,27 +92,25 @@ pub fn run(a: &Args) -> Result<String, Failure> {
     let sol = room.solve(&f, a.solver, &opts)?;
     let t_solve = t1.elapsed().as_secs_f64();
     let mut image_path = None;
-    if let Some(path) = &a.output {
+    if let (Some(path), Some(image_format)) = (&a.output, image_format) {
         let camera = room.camera.ok_or_else(|| {
-            Failure(format!(
-                "{}: the room has no \"camera\", so it cannot be rendered (add one, or drop -o)",
-                a.room.display()
-            ))
+            Failure::by(|l| {
+                format!(
+                    "{}: {}",
+                    a.room.display(),
+                    l.pick(
+                        "the room has no \"camera\", so it cannot be rendered (add one, or drop -o)",
+                        "a sala não tem \"camera\", então não pode ser desenhada (acrescente uma, ou tire o -o)"
+                    )
+                )
+            })
         })?;
         let exposure = match a.exposure {
             Some(e) => e,
             None => auto_exposure(&room, &sol),
         };
         let image = room.render(&room.vertex_radiosity(&sol.radiosity), &camera)?;
-        let bytes = if path
-            .extension()
-            .is_some_and(|e| e.eq_ignore_ascii_case("ppm"))
-        {
-            image.encode_ppm(exposure)
-        } else {
-            image.encode_png(exposure)?
-        };
-        write_atomically(path, &bytes)?;
+        write_atomically(path, &image_format.encode(&image, exposure)?)?;
         image_path = Some(path.display().to_string());
     }
     let channels: Vec<ChannelOut> = sol

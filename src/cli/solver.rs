@@ -42,44 +42,53 @@ pub fn solve_cmd(
     let mut exercises: Vec<Exercise> = Vec::new();
     if let Some(path) = file {
         if !ids_given.is_empty() || all {
-            return Err(Failure(
-                "--file solves the file's exercise; give no ids and no --all with it".into(),
+            return Err(Failure::new(
+                "--file solves the file's exercise; give no ids and no --all with it",
+                "--file resolve o exercício do arquivo; não dê ids nem --all com ele",
             ));
         }
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| Failure(format!("cannot read exercise file {}: {e}", path.display())))?;
-        exercises.push(
-            Exercise::from_json(&text).map_err(|e| Failure(format!("{}: {e}", path.display())))?,
-        );
+        let text = std::fs::read_to_string(path).map_err(|e| {
+            Failure::unreadable(("exercise file", "o arquivo de exercício"), path, &e)
+        })?;
+        exercises.push(Exercise::from_json(&text).map_err(|e| Failure::in_file(path, e))?);
     } else if all {
         if !ids_given.is_empty() {
-            return Err(Failure(
-                "give either exercise ids or --all, not both".into(),
+            return Err(Failure::new(
+                "give either exercise ids or --all, not both",
+                "dê ids de exercícios ou --all, não ambos",
             ));
         }
         for id in ids() {
             exercises.push(builtin(id)?);
         }
     } else if ids_given.is_empty() {
-        return Err(Failure(format!(
-            "which exercise? give one or more ids ({} … {}), --all, or --file F.json",
-            ids()[0],
-            ids()[21]
-        )));
+        let (first, last) = (ids()[0], ids()[21]);
+        return Err(Failure::new(
+            format!(
+                "which exercise? give one or more ids ({first} … {last}), --all, or --file F.json"
+            ),
+            format!(
+                "qual exercício? dê um ou mais ids ({first} … {last}), --all, ou --file F.json"
+            ),
+        ));
     } else {
         for id in ids_given {
             exercises.push(builtin(id)?);
         }
     }
     if !sets.is_empty() && exercises.len() != 1 {
-        return Err(Failure(
-            "--set changes the givens of one exercise; solve one at a time".into(),
+        return Err(Failure::new(
+            "--set changes the givens of one exercise; solve one at a time",
+            "--set muda os dados de um exercício; resolva um de cada vez",
         ));
     }
     for s in sets {
-        let (k, v) = s
-            .split_once('=')
-            .ok_or_else(|| Failure(format!("--set {s:?}: expected NAME=VALUE")))?;
+        let (k, v) = s.split_once('=').ok_or_else(|| {
+            Failure::new(
+                format!("--set {s:?}: expected NAME=VALUE"),
+                format!("--set {s:?}: esperado NOME=VALOR"),
+            )
+        })?;
         exercises[0].set_in(k.trim(), v, lang)?;
     }
     let solutions = exercises
@@ -115,14 +124,12 @@ pub fn calc_cmd(
         return Ok(out);
     }
     let name = formula.ok_or_else(|| {
-        Failure(format!(
-            "which formula? one of {} (or --list)",
-            calc::formulas(lang)
-                .iter()
-                .map(|f| f.0)
-                .collect::<Vec<_>>()
-                .join(", ")
-        ))
+        let names: Vec<&str> = calc::formulas(lang).iter().map(|f| f.0).collect();
+        let names = names.join(", ");
+        Failure::new(
+            format!("which formula? one of {names} (or --list)"),
+            format!("qual fórmula? uma de {names} (ou --list)"),
+        )
     })?;
     let refs: Vec<&str> = args.iter().map(String::as_str).collect();
     let s = calc::calc(name, &refs, lang)?;

@@ -78,15 +78,14 @@ pub fn radiosity(
 ) -> Result<String, Failure> {
     use luz::radiosity::{FormFactorMethod, RoomSpec};
     let text = std::fs::read_to_string(room)
-        .map_err(|e| Failure(format!("cannot read room file {}: {e}", room.display())))?;
-    let spec =
-        RoomSpec::from_json(&text).map_err(|e| Failure(format!("{}: {e}", room.display())))?;
+        .map_err(|e| Failure::unreadable(("room file", "o arquivo da sala"), room, &e))?;
+    let spec = RoomSpec::from_json(&text).map_err(|e| Failure::in_file(room, e))?;
     let methods: Vec<FormFactorMethod> = resolutions
         .iter()
         .map(|&resolution| FormFactorMethod::Hemicube { resolution })
         .collect();
     let rows = luz::study::study_radiosity(&spec, subdivisions, &methods, reps)
-        .map_err(|e| Failure(format!("{}: {e}", room.display())))?;
+        .map_err(|e| Failure::in_file(room, e))?;
     if format == Format::Json {
         return Ok(serde_json::to_string_pretty(&rows)? + "\n");
     }

@@ -1,6 +1,6 @@
 //! `luz trace SCENE`: render a scene, or explain one pixel's ray tree.
 
-use super::{Failure, write_atomically};
+use super::{Failure, ImageFormat, write_atomically};
 use luz::report::Lang;
 use luz::report::render::{Format, render};
 use luz::trace::RenderOptions;
@@ -27,9 +27,15 @@ pub struct Args {
 
 fn parse_pixel(s: &str) -> Result<(usize, usize), Failure> {
     let bad = || {
-        Failure(format!(
-            "--explain {s:?}: expected X,Y (pixel column and row, from 0)"
-        ))
+        Failure::by(|l| {
+            format!(
+                "--explain {s:?}: {}",
+                l.pick(
+                    "expected X,Y (pixel column and row, from 0)",
+                    "esperado X,Y (coluna e linha do pixel, a partir de 0)"
+                )
+            )
+        })
     };
     let (x, y) = s.split_once(',').ok_or_else(bad)?;
     Ok((
@@ -40,9 +46,42 @@ fn parse_pixel(s: &str) -> Result<(usize, usize), Failure> {
 
 /// Runs the command.
 pub fn run(a: &Args) -> Result<String, Failure> {
+    if !(1..=64).contains(&a.samples) {
+        let n = a.samples;
+        return Err(Failure::by(|l| {
+            format!(
+                "--samples {n}: {}",
+                l.pick(
+                    "expected 1 to 64 samples per pixel side",
+                    "esperado de 1 a 64 amostras por lado do pixel"
+                )
+            )
+        }));
+    }
+    if let Some(d) = a.depth.filter(|d| *d > 64) {
+        return Err(Failure::by(|l| {
+            format!(
+                "--depth {d}: {}",
+                l.pick("expected at most 64", "esperado no máximo 64")
+            )
+        }));
+    }
+    if a.threads == Some(0) {
+        return Err(Failure::new(
+            "--threads 0: expected at least 1",
+            "--threads 0: esperado ao menos 1",
+        ));
+    }
+    if a.explain.is_some() && a.output.is_some() {
+        return Err(Failure::new(
+            "--explain prints one pixel's ray tree and writes no image: give -o or --explain, not both",
+            "--explain imprime a árvore de raios de um pixel e não grava imagem: dê -o ou --explain, não ambos",
+        ));
+    }
+    let image_format = a.output.as_deref().map(ImageFormat::of).transpose()?;
     let text = std::fs::read_to_string(&a.scene)
-        .map_err(|e| Failure(format!("cannot read scene file {}: {e}", a.scene.display())))?;
-    let named = |e: luz::Error| Failure(format!("{}: {e}", a.scene.display()));
+        .map_err(|e| Failure::unreadable(("scene file", "o arquivo da cena"), &a.scene, &e))?;
+    let named = |e: luz::Error| Failure::in_file(&a.scene, e);
     let mut spec = SceneSpec::from_json(&text).map_err(named)?;
     if let Some(w) = a.width {
         spec.camera.width = w;
@@ -51,28 +90,18 @@ pub fn run(a: &Args) -> Result<String, Failure> {
         spec.camera.height = h;
     }
     let scene = spec.build().map_err(named)?;
-    if !(1..=64).contains(&a.samples) {
-        return Err(Failure(format!(
-            "--samples {}: expected 1 to 64 samples per pixel side",
-            a.samples
-        )));
-    }
-    if let Some(d) = a.depth.filter(|d| *d > 64) {
-        return Err(Failure(format!("--depth {d}: expected at most 64")));
-    }
-    if a.threads == Some(0) {
-        return Err(Failure("--threads 0: expected at least 1".into()));
-    }
     if let Some(p) = &a.explain {
         let (x, y) = parse_pixel(p)?;
         let s = scene.explain(x, y, a.depth, a.lang)?;
         let bold = a.format == Format::Text && std::io::stdout().is_terminal();
         return Ok(render(&[s], a.format, a.lang, bold)?);
     }
-    let output = a
-        .output
-        .as_ref()
-        .ok_or_else(|| Failure("where to? give -o image.png (or .ppm), or --explain X,Y".into()))?;
+    let (Some(output), Some(image_format)) = (a.output.as_ref(), image_format) else {
+        return Err(Failure::new(
+            "where to? give -o image.png (or .ppm), or --explain X,Y",
+            "para onde? dê -o imagem.png (ou .ppm), ou --explain X,Y",
+        ));
+    };
     let opts = RenderOptions {
         samples: a.samples,
         max_depth: a.depth,
@@ -86,36 +115,51 @@ pub fn run(a: &Args) -> Result<String, Failure> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(a.threads.unwrap_or(0))
         .build()
-        .map_err(|e| Failure(format!("cannot start the threads: {e}")))?;
+        .map_err(|e| {
+            Failure::new(
+                format!("cannot start the threads: {e}"),
+                format!("não foi possível iniciar as threads: {e}"),
+            )
+        })?;
     let start = Instant::now();
     let (image, counts) = pool.install(|| scene.render(&opts, &|_| bar.inc(1)))?;
     let seconds = start.elapsed().as_secs_f64();
     bar.finish_and_clear();
-    let bytes = if output
-        .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("ppm"))
-    {
-        image.encode_ppm(1.0)
-    } else {
-        image.encode_png(1.0)?
-    };
-    write_atomically(output, &bytes)?;
+    write_atomically(output, &image_format.encode(&image, 1.0)?)?;
     if a.stats {
         let total = counts.total();
-        return Ok(format!(
-            "{} × {} pixels, {} sample(s) per pixel, {} thread(s): {:.3} s\nrays: {} primary, {} shadow, {} reflected, {} refracted, {} in all\n{:.3} million rays per second\n",
-            image.width(),
-            image.height(),
-            a.samples * a.samples,
-            pool.current_num_threads(),
-            seconds,
-            counts.primary,
-            counts.shadow,
-            counts.reflected,
-            counts.refracted,
-            total,
-            total as f64 / seconds / 1e6
-        ));
+        let l = a.lang;
+        let rate = total as f64 / seconds / 1e6;
+        return Ok(match l {
+            Lang::En => format!(
+                "{} × {} pixels, {} sample(s) per pixel, {} thread(s): {} s\nrays: {} primary, {} shadow, {} reflected, {} refracted, {} in all\n{} million rays per second\n",
+                image.width(),
+                image.height(),
+                a.samples * a.samples,
+                pool.current_num_threads(),
+                l.num(seconds),
+                counts.primary,
+                counts.shadow,
+                counts.reflected,
+                counts.refracted,
+                total,
+                l.num(rate)
+            ),
+            Lang::Pt => format!(
+                "{} × {} pixels, {} amostra(s) por pixel, {} thread(s): {} s\nraios: {} primários, {} de sombra, {} refletidos, {} refratados, {} no total\n{} milhões de raios por segundo\n",
+                image.width(),
+                image.height(),
+                a.samples * a.samples,
+                pool.current_num_threads(),
+                l.num(seconds),
+                counts.primary,
+                counts.shadow,
+                counts.reflected,
+                counts.refracted,
+                total,
+                l.num(rate)
+            ),
+        });
     }
     Ok(String::new())
 }

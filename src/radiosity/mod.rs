@@ -30,6 +30,7 @@ pub mod solve;
 use crate::camera::Camera;
 use crate::error::{Error, Result};
 use crate::image::Image;
+use crate::report::{Lang, Texts};
 use form_factor::quad_normal;
 use form_factor_matrix::FormFactors;
 use glam::DVec3;
@@ -161,72 +162,89 @@ pub enum FormFactorMethod {
     },
 }
 
-fn location(i: usize, name: &Option<String>) -> String {
-    match name {
-        Some(n) => format!("quad {i} (\"{n}\")"),
-        None => format!("quad {i}"),
-    }
+fn location(i: usize, name: &Option<String>) -> Texts {
+    Texts::by(|l| {
+        let quad = l.pick("quad", "quadrilátero");
+        match name {
+            Some(n) => format!("{quad} {i} (\"{n}\")"),
+            None => format!("{quad} {i}"),
+        }
+    })
 }
 
-fn check_color(loc: &str, field: &str, c: &Color, lo: f64, hi_open: f64) -> Result<()> {
+fn check_color(loc: &Texts, field: &str, c: &Color, lo: f64, hi_open: f64) -> Result<()> {
     for (k, v) in c.rgb().iter().enumerate() {
         if !(v.is_finite() && *v >= lo && *v < hi_open) {
             let channel = match c {
                 Color::Grey(_) => String::new(),
                 Color::Rgb(_) => format!("[{k}]"),
             };
-            let expected = if hi_open.is_finite() {
-                format!("{lo} ≤ {field} < {hi_open}")
-            } else {
-                format!("a finite {field} ≥ {lo}")
-            };
-            return Err(Error::Invalid {
-                location: loc.to_string(),
-                problem: format!("{field}{channel} = {v} (expected {expected})"),
-            });
+            return Err(Error::invalid(
+                loc.clone(),
+                Texts::by(|l| {
+                    let expected = if hi_open.is_finite() {
+                        format!("{} ≤ {field} < {}", l.num(lo), l.num(hi_open))
+                    } else {
+                        format!("{field} {} ≥ {}", l.pick("finite", "finito"), l.num(lo))
+                    };
+                    format!(
+                        "{field}{channel} = {} ({} {expected})",
+                        l.num(*v),
+                        l.pick("expected", "esperado")
+                    )
+                }),
+            ));
         }
     }
     Ok(())
 }
 
 /// Checks one quad: finite corners, planar, convex, non-zero area.
-fn check_quad(loc: &str, q: &[DVec3; 4]) -> Result<DVec3> {
+fn check_quad(loc: &Texts, q: &[DVec3; 4]) -> Result<DVec3> {
+    let bad = |en: String, pt: String| Error::invalid(loc.clone(), Texts { en, pt });
     if q.iter().any(|p| !p.is_finite()) {
-        return Err(Error::Invalid {
-            location: loc.into(),
-            problem: "corners must be finite".into(),
-        });
+        return Err(bad(
+            "corners must be finite".into(),
+            "os cantos (corners) devem ser finitos".into(),
+        ));
     }
-    let n = quad_normal(q).map_err(|_| Error::Invalid {
-        location: loc.into(),
-        problem: "corners has zero area".into(),
+    let n = quad_normal(q).map_err(|_| {
+        bad(
+            "corners has zero area".into(),
+            "os cantos (corners) têm área zero".into(),
+        )
     })?;
     let size = (q[2] - q[0]).length().max((q[3] - q[1]).length());
     for (k, p) in q.iter().enumerate() {
         let off = n.dot(*p - q[0]);
         let tol = 1e-9 * size;
         if (off - n.dot(q[(k + 1) % 4] - q[0])).abs() > tol && off.abs() > tol {
-            return Err(Error::Invalid {
-                location: loc.into(),
-                problem: format!(
-                    "corners are not coplanar: corner {k} is {:.3e} off the quad's plane \
+            let d = off.abs();
+            return Err(bad(
+                format!(
+                    "corners are not coplanar: corner {k} is {} off the quad's plane \
                      (split it into two quads, or move the corner onto the plane)",
-                    off.abs()
+                    Lang::En.num(d)
                 ),
-            });
+                format!(
+                    "os cantos (corners) não são coplanares: o canto {k} está a {} do plano do \
+                     quadrilátero (divida-o em dois, ou leve o canto ao plano)",
+                    Lang::Pt.num(d)
+                ),
+            ));
         }
     }
     // Convex, with the order the normal says: every corner turns the same way.
     for k in 0..4 {
         let (a, b, c) = (q[k], q[(k + 1) % 4], q[(k + 2) % 4]);
         if (b - a).cross(c - b).dot(n) <= 0.0 {
-            return Err(Error::Invalid {
-                location: loc.into(),
-                problem: format!(
-                    "corners are not a convex quadrilateral in order (at corner {})",
-                    (k + 1) % 4
+            let at = (k + 1) % 4;
+            return Err(bad(
+                format!("corners are not a convex quadrilateral in order (at corner {at})"),
+                format!(
+                    "os cantos (corners) não formam, em ordem, um quadrilátero convexo (no canto {at})"
                 ),
-            });
+            ));
         }
     }
     Ok(n)
@@ -242,9 +260,11 @@ impl RoomSpec {
     /// assert!(bad.unwrap_err().to_string().contains("colour"));
     /// ```
     pub fn from_json(text: &str) -> Result<Self> {
-        serde_json::from_str(text).map_err(|e| Error::Invalid {
-            location: format!("room file, line {} column {}", e.line(), e.column()),
-            problem: e.to_string(),
+        serde_json::from_str(text).map_err(|e| {
+            Error::invalid(
+                Texts::by(|l| l.pick("room file", "arquivo da sala").into()),
+                crate::report::messages::json_problem(&e),
+            )
         })
     }
 
@@ -264,10 +284,13 @@ impl RoomSpec {
     /// ```
     pub fn build(&self) -> Result<Room> {
         if self.quads.is_empty() {
-            return Err(Error::Invalid {
-                location: "room".into(),
-                problem: "has no quads".into(),
-            });
+            return Err(Error::invalid(
+                "quads",
+                Texts::by(|l| {
+                    l.pick("the room has no quads", "a sala não tem quadriláteros")
+                        .into()
+                }),
+            ));
         }
         if let Some(c) = &self.camera {
             c.validate()?;
@@ -283,10 +306,15 @@ impl RoomSpec {
             check_color(&loc, "emission", &spec.emission, 0.0, f64::INFINITY)?;
             let s = spec.subdivision.unwrap_or(self.subdivision);
             if !(1..=64).contains(&s) {
-                return Err(Error::Invalid {
-                    location: loc,
-                    problem: format!("subdivision = {s} (expected 1 to 64)"),
-                });
+                return Err(Error::invalid(
+                    loc,
+                    Texts::by(|l| {
+                        format!(
+                            "subdivision = {s} ({})",
+                            l.pick("expected 1 to 64", "esperado de 1 a 64")
+                        )
+                    }),
+                ));
             }
             let q = spec.corners;
             let at = |u: f64, v: f64| {
@@ -460,7 +488,7 @@ impl Room {
             }
             .map_err(|err| match err {
                 Error::Invalid { location, problem } => Error::Invalid {
-                    location: self.describe(&location),
+                    location: self.describe(location),
                     problem,
                 },
                 other => other,
@@ -481,17 +509,19 @@ impl Room {
     }
 
     /// "patch 17" → "patch 17 of quad 3 ("left wall")", for messages.
-    fn describe(&self, location: &str) -> String {
+    fn describe(&self, location: Texts) -> Texts {
         let index = location
+            .en
             .strip_prefix("patch ")
             .and_then(|s| s.parse::<usize>().ok());
         if let Some((i, p)) = index.and_then(|i| self.patches.get(i).map(|p| (i, p))) {
-            return format!(
-                "patch {i} of quad {} (\"{}\")",
-                p.quad, self.quad_names[p.quad]
-            );
+            let name = &self.quad_names[p.quad];
+            return Texts::by(|l| match l {
+                Lang::En => format!("patch {i} of quad {} (\"{name}\")", p.quad),
+                Lang::Pt => format!("retalho {i} do quadrilátero {} (\"{name}\")", p.quad),
+            });
         }
-        location.to_string()
+        location
     }
 
     /// The radiosity at each vertex: the arithmetic mean of the patches around it (§6.4). The

@@ -11,6 +11,7 @@
 
 use super::form_factor_matrix::FormFactors;
 use crate::error::{Error, Result};
+use crate::report::{Lang, Texts};
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -52,46 +53,74 @@ pub struct Solution {
 fn check(f: &FormFactors, e: &[f64], rho: &[f64], opts: &SolveOptions) -> Result<()> {
     let n = f.len();
     if e.len() != n || rho.len() != n {
-        return Err(Error::Invalid {
-            location: "radiosity system".into(),
-            problem: format!(
-                "{n} patches but {} emissions and {} reflectances",
-                e.len(),
-                rho.len()
-            ),
-        });
+        let (ne, nr) = (e.len(), rho.len());
+        return Err(Error::invalid(
+            system(),
+            Texts::by(|l| match l {
+                Lang::En => format!("{n} patches but {ne} emissions and {nr} reflectances"),
+                Lang::Pt => format!("{n} retalhos mas {ne} emissões e {nr} refletâncias"),
+            }),
+        ));
     }
     for i in 0..n {
         if !(e[i].is_finite() && e[i] >= 0.0) {
-            return Err(Error::Invalid {
-                location: format!("patch {i}"),
-                problem: format!("emission = {} (expected a finite number ≥ 0)", e[i]),
-            });
+            return Err(Error::invalid(
+                patch(i),
+                Texts::by(|l| {
+                    format!(
+                        "{} = {} ({} ≥ 0)",
+                        l.pick("emission", "emissão"),
+                        l.num(e[i]),
+                        l.pick("expected a finite number", "esperado um número finito")
+                    )
+                }),
+            ));
         }
         if !(rho[i].is_finite() && (0.0..1.0).contains(&rho[i])) {
-            return Err(Error::Invalid {
-                location: format!("patch {i}"),
-                problem: format!(
-                    "reflectance = {} (expected 0 ≤ ρ < 1: with ρ ≥ 1 the iteration need not converge)",
-                    rho[i]
-                ),
-            });
+            return Err(Error::invalid(
+                patch(i),
+                Texts::by(|l| {
+                    format!(
+                        "{} = {} ({})",
+                        l.pick("reflectance", "refletância"),
+                        l.num(rho[i]),
+                        l.pick(
+                            "expected 0 ≤ ρ < 1: with ρ ≥ 1 the iteration need not converge",
+                            "esperado 0 ≤ ρ < 1: com ρ ≥ 1 a iteração pode não convergir"
+                        )
+                    )
+                }),
+            ));
         }
         let row = f.row(i);
         if let Some(j) = row.iter().position(|x| !(x.is_finite() && *x >= 0.0)) {
-            return Err(Error::Invalid {
-                location: format!("form factor F[{i}][{j}]"),
-                problem: format!("= {} (expected a finite number ≥ 0)", row[j]),
-            });
+            return Err(Error::invalid(
+                Texts::by(|l| format!("{} F[{i}][{j}]", l.pick("form factor", "fator de forma"))),
+                Texts::by(|l| {
+                    format!(
+                        "= {} ({} ≥ 0)",
+                        l.num(row[j]),
+                        l.pick("expected a finite number", "esperado um número finito")
+                    )
+                }),
+            ));
         }
         let sum: f64 = row.iter().sum();
         if sum > 1.0 + 1e-9 {
-            return Err(Error::Invalid {
-                location: format!("patch {i}"),
-                problem: format!(
-                    "its form factors sum to {sum} > 1, which creates energy: the system may diverge"
-                ),
-            });
+            return Err(Error::invalid(
+                patch(i),
+                Texts::by(|l| {
+                    format!(
+                        "{} {} > 1{}",
+                        l.pick("its form factors sum to", "seus fatores de forma somam"),
+                        l.num(sum),
+                        l.pick(
+                            ", which creates energy: the system may diverge",
+                            ", o que cria energia: o sistema pode divergir"
+                        )
+                    )
+                }),
+            ));
         }
     }
     if !(opts.tolerance.is_finite() && opts.tolerance > 0.0) || opts.max_iterations == 0 {
@@ -129,10 +158,30 @@ fn diverged(r: f64, first: f64) -> bool {
 }
 
 fn diverged_error(iterations: usize, r: f64) -> Error {
-    Error::Invalid {
-        location: "radiosity iteration".into(),
-        problem: format!("diverged after {iterations} iterations (residual {r:e})"),
-    }
+    Error::invalid(
+        Texts::by(|l| {
+            l.pick("radiosity iteration", "iteração de radiosidade")
+                .into()
+        }),
+        Texts::by(|l| {
+            format!(
+                "{} {iterations} {} {})",
+                l.pick("diverged after", "divergiu após"),
+                l.pick("iterations (residual", "iterações (resíduo"),
+                l.num(r)
+            )
+        }),
+    )
+}
+
+/// "patch i", where an error is.
+fn patch(i: usize) -> Texts {
+    Texts::by(|l| format!("{} {i}", l.pick("patch", "retalho")))
+}
+
+/// "radiosity system", where an error is.
+fn system() -> Texts {
+    Texts::by(|l| l.pick("radiosity system", "sistema de radiosidade").into())
 }
 
 /// Jacobi iteration: B⁽ᵏ⁺¹⁾ = E + ρ F B⁽ᵏ⁾, from B⁽⁰⁾ = E. Errors: the checks of the module.
@@ -245,16 +294,27 @@ pub fn progressive(
     check(f, e, rho, opts)?;
     let n = f.len();
     if areas.len() != n {
-        return Err(Error::Invalid {
-            location: "radiosity system".into(),
-            problem: format!("{n} patches but {} areas", areas.len()),
-        });
+        let na = areas.len();
+        return Err(Error::invalid(
+            system(),
+            Texts::by(|l| match l {
+                Lang::En => format!("{n} patches but {na} areas"),
+                Lang::Pt => format!("{n} retalhos mas {na} áreas"),
+            }),
+        ));
     }
     if let Some(i) = areas.iter().position(|a| !(a.is_finite() && *a > 0.0)) {
-        return Err(Error::Invalid {
-            location: format!("patch {i}"),
-            problem: format!("area = {} (expected > 0)", areas[i]),
-        });
+        return Err(Error::invalid(
+            patch(i),
+            Texts::by(|l| {
+                format!(
+                    "{} = {} ({} > 0)",
+                    l.pick("area", "área"),
+                    l.num(areas[i]),
+                    l.pick("expected", "esperado")
+                )
+            }),
+        ));
     }
     let emitted: f64 = e.iter().zip(areas).map(|(e, a)| e * a).sum();
     if emitted == 0.0 {

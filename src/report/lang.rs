@@ -231,6 +231,34 @@ pub struct Texts {
 }
 
 impl Texts {
+    /// The same text in both languages (a field name, a path, a number).
+    ///
+    /// ```
+    /// let t = luz::report::Texts::same("objects[2].radius");
+    /// assert_eq!(t.pt, t.en);
+    /// ```
+    #[must_use]
+    pub fn same(text: impl Into<String>) -> Texts {
+        let en = text.into();
+        Texts { pt: en.clone(), en }
+    }
+
+    /// The text that `write` gives in each language.
+    ///
+    /// ```
+    /// use luz::report::{Lang, Texts};
+    /// let t = Texts::by(|l| format!("{} {}", l.pick("at most", "no máximo"), l.num(0.5)));
+    /// assert_eq!(t.get(Lang::Pt), "no máximo 0,5");
+    /// assert_eq!(t.get(Lang::En), "at most 0.5");
+    /// ```
+    #[must_use]
+    pub fn by(write: impl Fn(Lang) -> String) -> Texts {
+        Texts {
+            en: write(Lang::En),
+            pt: write(Lang::Pt),
+        }
+    }
+
     /// The text in one language.
     ///
     /// ```
@@ -244,5 +272,17 @@ impl Texts {
             Lang::En => &self.en,
             Lang::Pt => &self.pt,
         }
+    }
+}
+
+impl From<String> for Texts {
+    fn from(text: String) -> Self {
+        Texts::same(text)
+    }
+}
+
+impl From<&str> for Texts {
+    fn from(text: &str) -> Self {
+        Texts::same(text)
     }
 }

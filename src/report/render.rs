@@ -11,7 +11,7 @@
 //!
 //! Every format refuses a solution that holds a non-finite number, naming where it is.
 
-use super::lang::Lang;
+use super::lang::{Lang, Texts};
 use super::solution::Solution;
 use super::value::Value;
 use serde::Serialize;
@@ -98,7 +98,7 @@ pub fn render(
     bold: bool,
 ) -> crate::Result<String> {
     for s in solutions {
-        check_finite(s, lang)?;
+        check_finite(s)?;
     }
     Ok(match format {
         Format::Json => {
@@ -107,10 +107,7 @@ pub fn render(
             } else {
                 serde_json::to_string_pretty(solutions)
             };
-            json.map_err(|e| crate::Error::Invalid {
-                location: "JSON".into(),
-                problem: e.to_string(),
-            })? + "\n"
+            json.map_err(|e| crate::Error::invalid("JSON", e.to_string()))? + "\n"
         }
         Format::Text => solutions
             .iter()
@@ -126,32 +123,35 @@ pub fn render(
     })
 }
 
-fn check_finite(s: &Solution, lang: Lang) -> crate::Result<()> {
-    let bad = |what: String| {
-        Err(crate::Error::Invalid {
-            location: what,
-            problem: lang
-                .pick(
+fn check_finite(s: &Solution) -> crate::Result<()> {
+    let bad = |what: Texts| {
+        Err(crate::Error::invalid(
+            what,
+            Texts::by(|l| {
+                l.pick(
                     "is not a finite number: an input is too large (or too small) for it",
                     "não é um número finito: algum dado é grande (ou pequeno) demais para ele",
                 )
-                .into(),
-        })
+                .into()
+            }),
+        ))
     };
     for (i, st) in s.steps.iter().enumerate() {
         if !st.value.is_finite() {
-            return bad(format!(
-                "{} {}, {} {}",
-                s.id,
-                lang.pick("step", "passo"),
-                i + 1,
-                st.formula
-            ));
+            return bad(Texts::by(|l| {
+                format!(
+                    "{}, {} {} ({})",
+                    s.id,
+                    l.pick("step", "passo"),
+                    i + 1,
+                    st.formula
+                )
+            }));
         }
     }
     for a in &s.answers {
         if !a.value.is_finite() {
-            return bad(format!("{} {}", s.id, a.name));
+            return bad(Texts::same(format!("{} {}", s.id, a.name)));
         }
     }
     Ok(())
@@ -180,10 +180,7 @@ fn given_text(g: &super::GivenLine, lang: Lang) -> String {
 /// per point, a line per matrix row (columns aligned).
 fn text_lines(v: &Value, unit: &str, lang: Lang) -> Vec<String> {
     match v {
-        Value::Points(p) => p
-            .iter()
-            .map(|l| with_unit(l.text(lang), v, unit))
-            .collect(),
+        Value::Points(p) => p.iter().map(|l| with_unit(l.text(lang), v, unit)).collect(),
         Value::Matrix(rows) => {
             let cells: Vec<Vec<String>> = rows
                 .iter()
@@ -416,12 +413,7 @@ fn md_value(v: &Value, unit: &str, lang: Lang, indent: &str, lead: &str) -> Stri
     match v {
         Value::Points(p) => p
             .iter()
-            .map(|l| {
-                format!(
-                    "{indent}- **{}**\n",
-                    with_unit(l.text(lang), v, unit)
-                )
-            })
+            .map(|l| format!("{indent}- **{}**\n", with_unit(l.text(lang), v, unit)))
             .collect(),
         Value::Matrix(rows) => format!(
             "{indent}$$ {lead}{} $$\n",
@@ -646,11 +638,7 @@ fn latex_value(v: &Value, unit: &str, lang: Lang, lead: &str) -> String {
                 format!(
                     r"$ {}$ \textbf{{{}}}",
                     if lead.is_empty() { "" } else { "=" },
-                    latex_escape(&with_unit(
-                        l.text(lang),
-                        v,
-                        unit
-                    ))
+                    latex_escape(&with_unit(l.text(lang), v, unit))
                 )
             })
             .collect::<Vec<_>>()

@@ -159,6 +159,11 @@ pub fn formulas(lang: Lang) -> Vec<(&'static str, &'static str, Vec<&'static str
         .collect()
 }
 
+/// "argument "x"", where an error is.
+fn argument(a: &str) -> Texts {
+    Texts::by(|l| format!("{} {a:?}", l.pick("argument", "argumento")))
+}
+
 fn given(param: &Param, value: GivenValue, assumed: bool) -> Given {
     Given {
         name: param.name.into(),
@@ -187,13 +192,21 @@ fn given(param: &Param, value: GivenValue, assumed: bool) -> Given {
 /// ```
 pub fn calc(name: &str, args: &[&str], lang: Lang) -> Result<Solution> {
     let all: Vec<&str> = FORMULAS.iter().map(|f| f.name).collect();
-    let f = FORMULAS
-        .iter()
-        .find(|f| f.name == name)
-        .ok_or_else(|| Error::Invalid {
-            location: format!("formula {name:?}"),
-            problem: format!("is unknown; the formulas are {}", all.join(", ")),
-        })?;
+    let f = FORMULAS.iter().find(|f| f.name == name).ok_or_else(|| {
+        Error::invalid(
+            Texts::by(|l| format!("{} {name:?}", l.pick("formula", "fórmula"))),
+            Texts::by(|l| {
+                format!(
+                    "{} {}",
+                    l.pick(
+                        "is unknown; the formulas are",
+                        "é desconhecida; as fórmulas são"
+                    ),
+                    all.join(", ")
+                )
+            }),
+        )
+    })?;
     let names: Vec<&str> = f.params.iter().map(|p| p.name).collect();
     let texts = Texts {
         en: f.en.into(),
@@ -211,31 +224,45 @@ pub fn calc(name: &str, args: &[&str], lang: Lang) -> Result<Solution> {
         },
     };
     for a in args {
-        let (k, v) = a.split_once('=').ok_or_else(|| Error::Invalid {
-            location: format!("argument {a:?}"),
-            problem: format!(
-                "expected NAME=VALUE; the parameters of {} are {}",
-                f.name,
-                names.join(", ")
-            ),
+        let (k, v) = a.split_once('=').ok_or_else(|| {
+            Error::invalid(
+                argument(a),
+                Texts::by(|l| match l {
+                    Lang::En => format!(
+                        "expected NAME=VALUE; the parameters of {} are {}",
+                        f.name,
+                        names.join(", ")
+                    ),
+                    Lang::Pt => format!(
+                        "esperado NOME=VALOR; os parâmetros de {} são {}",
+                        f.name,
+                        names.join(", ")
+                    ),
+                }),
+            )
         })?;
-        let param = f
-            .params
-            .iter()
-            .find(|p| p.name == k)
-            .ok_or_else(|| Error::Invalid {
-                location: format!("argument {k:?}"),
-                problem: format!(
-                    "{} has no parameter {k:?}; its parameters are {}",
-                    f.name,
-                    names.join(", ")
-                ),
-            })?;
+        let param = f.params.iter().find(|p| p.name == k).ok_or_else(|| {
+            Error::invalid(
+                argument(k),
+                Texts::by(|l| match l {
+                    Lang::En => format!(
+                        "{} has no parameter {k:?}; its parameters are {}",
+                        f.name,
+                        names.join(", ")
+                    ),
+                    Lang::Pt => format!(
+                        "{} não tem o parâmetro {k:?}; seus parâmetros são {}",
+                        f.name,
+                        names.join(", ")
+                    ),
+                }),
+            )
+        })?;
         if ex.given(param.name).is_some() {
-            return Err(Error::Invalid {
-                location: format!("argument {k:?}"),
-                problem: "is given twice".into(),
-            });
+            return Err(Error::invalid(
+                argument(k),
+                Texts::by(|l| l.pick("is given twice", "foi dado duas vezes").into()),
+            ));
         }
         let shape = match param.kind {
             Kind::Number | Kind::Angle => GivenValue::Number(0.0),
@@ -247,13 +274,22 @@ pub fn calc(name: &str, args: &[&str], lang: Lang) -> Result<Solution> {
     }
     for param in f.params {
         if ex.given(param.name).is_none() {
-            let d = param.default.ok_or_else(|| Error::Invalid {
-                location: format!("formula {}", f.name),
-                problem: format!(
-                    "needs {}=…; its parameters are {}",
-                    param.name,
-                    names.join(", ")
-                ),
+            let d = param.default.ok_or_else(|| {
+                Error::invalid(
+                    Texts::by(|l| format!("{} {}", l.pick("formula", "fórmula"), f.name)),
+                    Texts::by(|l| match l {
+                        Lang::En => format!(
+                            "needs {}=…; its parameters are {}",
+                            param.name,
+                            names.join(", ")
+                        ),
+                        Lang::Pt => format!(
+                            "precisa de {}=…; seus parâmetros são {}",
+                            param.name,
+                            names.join(", ")
+                        ),
+                    }),
+                )
             })?;
             ex.givens.push(given(param, d(), true));
         }

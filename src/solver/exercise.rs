@@ -98,22 +98,55 @@ pub(crate) const fn spec(name: &'static str, kind: Kind) -> Spec {
     Spec { name, kind }
 }
 
-/// The dimension of a unit, for converting `--set` values.
-fn dimension(unit: &str) -> Option<(&'static str, f64)> {
-    // (dimension, factor to the dimension's base unit)
+/// A physical dimension's name in both languages.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct Dimension {
+    en: &'static str,
+    pt: &'static str,
+}
+
+const ANGLE: Dimension = Dimension {
+    en: "angle",
+    pt: "ângulo",
+};
+const LENGTH: Dimension = Dimension {
+    en: "length",
+    pt: "comprimento",
+};
+
+/// The dimension of a unit and its factor to the dimension's base unit, for converting
+/// `--set` values.
+fn dimension(unit: &str) -> Option<(Dimension, f64)> {
+    let d = |en, pt| Dimension { en, pt };
     Some(match unit {
-        "deg" | "°" => ("angle", std::f64::consts::PI / 180.0),
-        "rad" => ("angle", 1.0),
-        "m" => ("length", 1.0),
-        "cm" => ("length", 0.01),
-        "mm" => ("length", 0.001),
-        "km" => ("length", 1000.0),
-        "cd" => ("intensity", 1.0),
-        "lm" => ("flux", 1.0),
-        "lux" | "lx" => ("illuminance", 1.0),
-        "m/s" => ("speed", 1.0),
-        "sr" => ("solid angle", 1.0),
+        "deg" | "°" => (ANGLE, std::f64::consts::PI / 180.0),
+        "rad" => (ANGLE, 1.0),
+        "m" => (LENGTH, 1.0),
+        "cm" => (LENGTH, 0.01),
+        "mm" => (LENGTH, 0.001),
+        "km" => (LENGTH, 1000.0),
+        "cd" => (d("intensity", "intensidade"), 1.0),
+        "lm" => (d("flux", "fluxo"), 1.0),
+        "lux" | "lx" => (d("illuminance", "iluminância"), 1.0),
+        "m/s" => (d("speed", "velocidade"), 1.0),
+        "sr" => (d("solid angle", "ângulo sólido"), 1.0),
         _ => return None,
+    })
+}
+
+/// "exercise 6.1", where an error is.
+fn exercise_location(id: &str) -> Texts {
+    Texts::by(|l| format!("{} {id}", l.pick("exercise", "exercício")))
+}
+
+/// "exercise 6.1 given "I"", where an error is.
+fn given_location(id: &str, name: &str) -> Texts {
+    Texts::by(|l| {
+        format!(
+            "{} {id}, {} {name:?}",
+            l.pick("exercise", "exercício"),
+            l.pick("given", "dado")
+        )
     })
 }
 
@@ -127,9 +160,11 @@ impl Exercise {
     /// assert!(e.to_string().contains("section"));
     /// ```
     pub fn from_json(text: &str) -> Result<Self> {
-        serde_json::from_str(text).map_err(|e| Error::Invalid {
-            location: format!("exercise file, line {} column {}", e.line(), e.column()),
-            problem: e.to_string(),
+        serde_json::from_str(text).map_err(|e| {
+            Error::invalid(
+                Texts::by(|l| l.pick("exercise file", "arquivo de exercício").into()),
+                crate::report::messages::json_problem(&e),
+            )
         })
     }
 
@@ -139,13 +174,19 @@ impl Exercise {
         let names: Vec<&str> = specs.iter().map(|s| s.name).collect();
         for g in &self.givens {
             if !names.contains(&g.name.as_str()) {
-                return Err(Error::Invalid {
-                    location: format!("exercise {} given {:?}", self.id, g.name),
-                    problem: format!(
-                        "is not a given of this exercise (expected: {})",
-                        names.join(", ")
-                    ),
-                });
+                return Err(Error::invalid(
+                    given_location(&self.id, &g.name),
+                    Texts::by(|l| {
+                        format!(
+                            "{} {})",
+                            l.pick(
+                                "is not a given of this exercise (expected:",
+                                "não é um dado deste exercício (esperados:"
+                            ),
+                            names.join(", ")
+                        )
+                    }),
+                ));
             }
         }
         for s in specs {
@@ -153,16 +194,25 @@ impl Exercise {
             let g = match found.as_slice() {
                 [g] => *g,
                 [] => {
-                    return Err(Error::Invalid {
-                        location: format!("exercise {}", self.id),
-                        problem: format!("lacks the given {:?}", s.name),
-                    });
+                    return Err(Error::invalid(
+                        exercise_location(&self.id),
+                        Texts::by(|l| {
+                            format!(
+                                "{} {:?}",
+                                l.pick("lacks the given", "não tem o dado"),
+                                s.name
+                            )
+                        }),
+                    ));
                 }
                 _ => {
-                    return Err(Error::Invalid {
-                        location: format!("exercise {}", self.id),
-                        problem: format!("gives {:?} more than once", s.name),
-                    });
+                    return Err(Error::invalid(
+                        exercise_location(&self.id),
+                        Texts::by(|l| match l {
+                            Lang::En => format!("gives {:?} more than once", s.name),
+                            Lang::Pt => format!("dá {:?} mais de uma vez", s.name),
+                        }),
+                    ));
                 }
             };
             check_value(&self.id, g, s.kind)?;
@@ -223,12 +273,20 @@ impl Exercise {
             .givens
             .iter_mut()
             .find(|g| g.name == name)
-            .ok_or_else(|| Error::Invalid {
-                location: format!("--set {name}"),
-                problem: format!(
-                    "exercise {id} has no given {name:?}; its givens are {}",
-                    names.join(", ")
-                ),
+            .ok_or_else(|| {
+                Error::invalid(
+                    format!("--set {name}"),
+                    Texts::by(|l| match l {
+                        Lang::En => format!(
+                            "exercise {id} has no given {name:?}; its givens are {}",
+                            names.join(", ")
+                        ),
+                        Lang::Pt => format!(
+                            "o exercício {id} não tem o dado {name:?}; seus dados são {}",
+                            names.join(", ")
+                        ),
+                    }),
+                )
             })?;
         g.value = parse_value(name, value, &g.unit, &g.value, lang)?;
         g.assumed = false;
@@ -237,21 +295,21 @@ impl Exercise {
 }
 
 fn check_value(id: &str, g: &Given, kind: Kind) -> Result<()> {
-    let loc = || format!("exercise {id} given {:?}", g.name);
-    let bad = |problem: String| Error::Invalid {
-        location: loc(),
-        problem,
-    };
+    let bad =
+        |en: String, pt: String| Error::invalid(given_location(id, &g.name), Texts { en, pt });
     match (kind, &g.value) {
         (Kind::Number, GivenValue::Number(x)) if x.is_finite() => Ok(()),
         (Kind::Angle, GivenValue::Number(x)) if x.is_finite() => {
             if g.unit == "deg" || g.unit == "rad" {
                 Ok(())
             } else {
-                Err(bad(format!(
-                    "has unit {:?}; an angle needs \"deg\" or \"rad\"",
-                    g.unit
-                )))
+                Err(bad(
+                    format!("has unit {:?}; an angle needs \"deg\" or \"rad\"", g.unit),
+                    format!(
+                        "tem unidade {:?}; um ângulo precisa de \"deg\" ou \"rad\"",
+                        g.unit
+                    ),
+                ))
             }
         }
         (Kind::Numbers(n), GivenValue::Numbers(v))
@@ -263,15 +321,24 @@ fn check_value(id: &str, g: &Given, kind: Kind) -> Result<()> {
             if options.contains(&t.as_str()) {
                 Ok(())
             } else {
-                Err(bad(format!(
-                    "= {t:?}; expected one of {}",
-                    options.join(", ")
-                )))
+                Err(bad(
+                    format!("= {t:?}; expected one of {}", options.join(", ")),
+                    format!("= {t:?}; esperado um de {}", options.join(", ")),
+                ))
             }
         }
-        (Kind::Numbers(n), _) => Err(bad(format!("must be a list of {n} finite numbers"))),
-        (Kind::Choice(options), _) => Err(bad(format!("must be one of {}", options.join(", ")))),
-        _ => Err(bad("must be a finite number".into())),
+        (Kind::Numbers(n), _) => Err(bad(
+            format!("must be a list of {n} finite numbers"),
+            format!("deve ser uma lista de {n} números finitos"),
+        )),
+        (Kind::Choice(options), _) => Err(bad(
+            format!("must be one of {}", options.join(", ")),
+            format!("deve ser um de {}", options.join(", ")),
+        )),
+        _ => Err(bad(
+            "must be a finite number".into(),
+            "deve ser um número finito".into(),
+        )),
     }
 }
 
@@ -284,10 +351,8 @@ fn parse_value(
     current: &GivenValue,
     lang: Lang,
 ) -> Result<GivenValue> {
-    let err = |problem: String| Error::Invalid {
-        location: format!("--set {name}={text}"),
-        problem,
-    };
+    let err =
+        |en: String, pt: String| Error::invalid(format!("--set {name}={text}"), Texts { en, pt });
     match current {
         GivenValue::Text(_) => Ok(GivenValue::Text(text.trim().to_string())),
         GivenValue::Numbers(v) => {
@@ -307,18 +372,24 @@ fn parse_value(
                 Some(p) if p.len() == v.len() && p.iter().all(|x| x.is_finite()) => {
                     Ok(GivenValue::Numbers(p))
                 }
-                Some(p) if p.len() == v.len() => {
-                    Err(err(format!("expected {} finite numbers", v.len())))
-                }
-                Some(p) => Err(err(format!(
-                    "expected {} numbers, got {}",
-                    v.len(),
-                    p.len()
-                ))),
-                None => Err(err(format!(
-                    "expected {} numbers separated by commas, like 1,2,3",
-                    v.len()
-                ))),
+                Some(p) if p.len() == v.len() => Err(err(
+                    format!("expected {} finite numbers", v.len()),
+                    format!("esperados {} números finitos", v.len()),
+                )),
+                Some(p) => Err(err(
+                    format!("expected {} numbers, got {}", v.len(), p.len()),
+                    format!("esperados {} números, vieram {}", v.len(), p.len()),
+                )),
+                None => Err(err(
+                    format!(
+                        "expected {} numbers separated by commas, like 1,2,3",
+                        v.len()
+                    ),
+                    format!(
+                        "esperados {} números separados por vírgulas (1,2,3) ou por ponto e vírgula (0,5; 1; 2)",
+                        v.len()
+                    ),
+                )),
             }
         }
         GivenValue::Number(_) => {
@@ -340,10 +411,16 @@ fn parse_value(
                 .unwrap_or(t.len());
             let (num, suffix) = t.split_at(split);
             let x: f64 = lang.parse_number(num).ok_or_else(|| {
-                err("expected a number, optionally with a unit (45deg, 0.78rad, 3m)".into())
+                err(
+                    "expected a number, optionally with a unit (45deg, 0.78rad, 3m)".into(),
+                    "esperado um número, com unidade se quiser (45deg, 0,78rad, 3m)".into(),
+                )
             })?;
             if !x.is_finite() {
-                return Err(err("expected a finite number".into()));
+                return Err(err(
+                    "expected a finite number".into(),
+                    "esperado um número finito".into(),
+                ));
             }
             let suffix = suffix.trim();
             if suffix.is_empty() || suffix == unit {
@@ -351,13 +428,28 @@ fn parse_value(
             }
             match (dimension(suffix), dimension(unit)) {
                 (Some((ds, fs)), Some((du, fu))) if ds == du => Ok(GivenValue::Number(x * fs / fu)),
-                (Some((ds, _)), Some((du, _))) => Err(err(format!(
-                    "a {ds} ({suffix}) cannot set a {du} given (unit {unit})"
-                ))),
-                (None, _) => Err(err(format!(
-                    "unknown unit {suffix:?} (known: deg, rad, m, cm, mm, km, cd, lm, lux, m/s, sr)"
-                ))),
-                (Some(_), None) => Err(err(format!("{name} has no unit; write the number alone"))),
+                (Some((ds, _)), Some((du, _))) => Err(err(
+                    format!(
+                        "a {} ({suffix}) cannot set a {} given (unit {unit})",
+                        ds.en, du.en
+                    ),
+                    format!(
+                        "um(a) {} ({suffix}) não pode definir um dado de {} (unidade {unit})",
+                        ds.pt, du.pt
+                    ),
+                )),
+                (None, _) => Err(err(
+                    format!(
+                        "unknown unit {suffix:?} (known: deg, rad, m, cm, mm, km, cd, lm, lux, m/s, sr)"
+                    ),
+                    format!(
+                        "unidade desconhecida {suffix:?} (conhecidas: deg, rad, m, cm, mm, km, cd, lm, lux, m/s, sr)"
+                    ),
+                )),
+                (Some(_), None) => Err(err(
+                    format!("{name} has no unit; write the number alone"),
+                    format!("{name} não tem unidade; escreva só o número"),
+                )),
             }
         }
     }

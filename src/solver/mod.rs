@@ -91,16 +91,21 @@ pub fn ids() -> Vec<&'static str> {
 }
 
 fn entry(id: &str) -> Result<&'static Entry> {
-    ENTRIES
-        .iter()
-        .find(|e| e.id == id)
-        .ok_or_else(|| Error::Invalid {
-            location: format!("exercise {id:?}"),
-            problem: format!(
-                "does not exist; the exercises are 6.1 to 6.22 ({})",
-                ids().join(", ")
-            ),
-        })
+    ENTRIES.iter().find(|e| e.id == id).ok_or_else(|| {
+        Error::invalid(
+            crate::report::Texts::by(|l| format!("{} {id:?}", l.pick("exercise", "exercício"))),
+            crate::report::Texts::by(|l| {
+                format!(
+                    "{} ({})",
+                    l.pick(
+                        "does not exist; the exercises are 6.1 to 6.22",
+                        "não existe; os exercícios são de 6.1 a 6.22"
+                    ),
+                    ids().join(", ")
+                )
+            }),
+        )
+    })
 }
 
 /// The built-in exercise with this id (from `exercises/`, compiled into the library).

@@ -169,13 +169,14 @@ impl Scene {
         lang: Lang,
     ) -> Result<Solution> {
         if x >= self.camera.width || y >= self.camera.height {
-            return Err(crate::Error::Invalid {
-                location: format!("--explain {x},{y}"),
-                problem: format!(
-                    "is outside the {} × {} image",
-                    self.camera.width, self.camera.height
-                ),
-            });
+            let (w, h) = (self.camera.width, self.camera.height);
+            return Err(crate::Error::invalid(
+                format!("--explain {x},{y}"),
+                crate::report::Texts::by(|l| match l {
+                    Lang::En => format!("is outside the {w} × {h} image"),
+                    Lang::Pt => format!("está fora da imagem de {w} × {h}"),
+                }),
+            ));
         }
         let mut work = Work::new(lang);
         let ray = self.camera.ray(x as f64 + 0.5, y as f64 + 0.5);

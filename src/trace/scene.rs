@@ -35,6 +35,7 @@ use crate::intersect::sphere::Sphere;
 use crate::light::{AreaLight, AreaShape, Attenuation, DistantLight, PointLight, SpotLight};
 use crate::local::{Material, Specular};
 use crate::radiosity::Color;
+use crate::report::Texts;
 use glam::{DMat4, DVec3};
 use serde::Deserialize;
 use std::collections::BTreeMap;
@@ -368,11 +369,21 @@ pub struct Scene {
     pub objects: Vec<Object>,
 }
 
-fn invalid(location: String, problem: impl Into<String>) -> Error {
-    Error::Invalid {
-        location,
-        problem: problem.into(),
+fn invalid(location: String, problem: Texts) -> Error {
+    Error::invalid(location, problem)
+}
+
+/// A problem in both languages.
+fn bi(en: impl Into<String>, pt: impl Into<String>) -> Texts {
+    Texts {
+        en: en.into(),
+        pt: pt.into(),
     }
+}
+
+/// Colour components as the user's language writes them.
+fn components(v: &[f64]) -> Texts {
+    Texts::by(|l| l.vector(v))
 }
 
 fn relocate(location: String, e: Error) -> Error {
@@ -380,8 +391,11 @@ fn relocate(location: String, e: Error) -> Error {
         Error::Invalid {
             location: l,
             problem,
-        } => invalid(format!("{location}.{l}"), problem),
-        other => invalid(location, other.to_string()),
+        } => Error::invalid(
+            Texts::by(|lang| format!("{location}.{}", l.get(lang))),
+            problem,
+        ),
+        other => invalid(location, Texts::by(|lang| other.message(lang))),
     }
 }
 
@@ -389,9 +403,13 @@ fn relocate(location: String, e: Error) -> Error {
 fn intensity_rgb(c: &Color, loc: &str) -> Result<(f64, [f64; 3])> {
     let rgb = c.rgb();
     if rgb.iter().any(|v| !(v.is_finite() && *v >= 0.0)) {
+        let c = components(&rgb);
         return Err(invalid(
             loc.into(),
-            format!("intensity = {rgb:?}: expected finite values ≥ 0"),
+            bi(
+                format!("intensity = {}: expected finite values ≥ 0", c.en),
+                format!("intensity = {}: esperados valores finitos ≥ 0", c.pt),
+            ),
         ));
     }
     let scale = rgb.iter().cloned().fold(0.0, f64::max);
@@ -411,9 +429,9 @@ impl SceneSpec {
     /// ```
     pub fn from_json(text: &str) -> Result<Self> {
         serde_json::from_str(text).map_err(|e| {
-            invalid(
-                format!("scene file, line {} column {}", e.line(), e.column()),
-                e.to_string(),
+            Error::invalid(
+                bi("scene file", "arquivo da cena"),
+                crate::report::messages::json_problem(&e),
             )
         })
     }
@@ -437,9 +455,13 @@ impl SceneSpec {
             .validate()
             .map_err(|e| relocate("camera".into(), e))?;
         if self.max_depth > 64 {
+            let d = self.max_depth;
             return Err(invalid(
                 "max_depth".into(),
-                format!("= {} (expected at most 64)", self.max_depth),
+                bi(
+                    format!("= {d} (expected at most 64)"),
+                    format!("= {d} (esperado no máximo 64)"),
+                ),
             ));
         }
         let mut names = Vec::new();
@@ -453,26 +475,48 @@ impl SceneSpec {
                 .iter()
                 .any(|c| !(c.is_finite() && (0.0..=1.0).contains(c)))
             {
+                let c = components(&color);
                 return Err(invalid(
                     loc,
-                    format!("color = {color:?}: expected values in [0, 1]"),
+                    bi(
+                        format!("color = {}: expected values in [0, 1]", c.en),
+                        format!("color = {}: esperados valores em [0, 1]", c.pt),
+                    ),
                 ));
             }
             for (field, v) in [("mirror", m.mirror), ("transparency", m.transparency)] {
                 if !(v.is_finite() && (0.0..=1.0).contains(&v)) {
                     return Err(invalid(
                         format!("{loc}.{field}"),
-                        format!("= {v} (expected a weight in [0, 1])"),
+                        Texts::by(|l| {
+                            format!(
+                                "= {} ({})",
+                                l.num(v),
+                                l.pick("expected a weight in [0, 1]", "esperado um peso em [0, 1]")
+                            )
+                        }),
                     ));
                 }
             }
             if m.mirror + m.transparency > 1.0 {
-                return Err(invalid(loc, "mirror + transparency > 1 would create light"));
+                return Err(invalid(
+                    loc,
+                    bi(
+                        "mirror + transparency > 1 would create light",
+                        "mirror + transparency > 1 criaria luz",
+                    ),
+                ));
             }
             if !(m.ior.is_finite() && m.ior > 0.0) {
                 return Err(invalid(
                     format!("{loc}.ior"),
-                    format!("= {} (expected n > 0)", m.ior),
+                    Texts::by(|l| {
+                        format!(
+                            "= {} ({} n > 0)",
+                            l.num(m.ior),
+                            l.pick("expected", "esperado")
+                        )
+                    }),
                 ));
             }
             names.push(name.clone());
@@ -491,7 +535,13 @@ impl SceneSpec {
             names.iter().position(|n| n == name).ok_or_else(|| {
                 invalid(
                     format!("{loc}.material"),
-                    format!("{name:?} is not defined (materials: {})", names.join(", ")),
+                    bi(
+                        format!("{name:?} is not defined (materials: {})", names.join(", ")),
+                        format!(
+                            "{name:?} não está definido (materiais: {})",
+                            names.join(", ")
+                        ),
+                    ),
                 )
             })
         };
@@ -505,7 +555,10 @@ impl SceneSpec {
             if !(1..=4096).contains(&samples) {
                 return Err(invalid(
                     format!("{loc}.samples"),
-                    format!("= {samples} (expected 1 to 4096)"),
+                    bi(
+                        format!("= {samples} (expected 1 to 4096)"),
+                        format!("= {samples} (esperado de 1 a 4096)"),
+                    ),
                 ));
             }
             let wrap = |e: Error| relocate(loc.clone(), e);
@@ -605,7 +658,7 @@ impl SceneSpec {
                     }
                     Some(_) => Err(invalid(
                         format!("{loc}.{field}"),
-                        "expected finite min ≤ max",
+                        bi("expected finite min ≤ max", "esperados min ≤ max finitos"),
                     )),
                 }
             };
@@ -629,7 +682,10 @@ impl SceneSpec {
                     if !point.is_finite() {
                         return Err(invalid(
                             format!("{loc}.point"),
-                            "expected finite coordinates",
+                            bi(
+                                "expected finite coordinates",
+                                "esperadas coordenadas finitas",
+                            ),
                         ));
                     }
                     let checker = match checker {
@@ -638,7 +694,13 @@ impl SceneSpec {
                             if !(c.size.is_finite() && c.size > 0.0) {
                                 return Err(invalid(
                                     format!("{loc}.checker.size"),
-                                    format!("= {} (expected > 0)", c.size),
+                                    Texts::by(|l| {
+                                        format!(
+                                            "= {} ({} > 0)",
+                                            l.num(c.size),
+                                            l.pick("expected", "esperado")
+                                        )
+                                    }),
                                 ));
                             }
                             Some((find(&format!("{loc}.checker"), &c.material)?, c.size))
@@ -660,13 +722,13 @@ impl SceneSpec {
                     {
                         return Err(invalid(
                             loc,
-                            "the triangle is degenerate (zero area) or not finite",
+                            bi(
+                                "the triangle is degenerate (zero area) or not finite",
+                                "o triângulo é degenerado (área zero) ou não finito",
+                            ),
                         ));
                     }
-                    (
-                        Shape::Triangle([*a, *b, *c]),
-                        find(&loc, material)?,
-                    )
+                    (Shape::Triangle([*a, *b, *c]), find(&loc, material)?)
                 }
                 ObjectSpec::Quadric {
                     shape,
@@ -681,7 +743,10 @@ impl SceneSpec {
                             let arr: [f64; 16] = q.as_slice().try_into().map_err(|_| {
                                 invalid(
                                     format!("{loc}.q"),
-                                    format!("has {} numbers (expected 16)", q.len()),
+                                    bi(
+                                        format!("has {} numbers (expected 16)", q.len()),
+                                        format!("tem {} números (esperados 16)", q.len()),
+                                    ),
                                 )
                             })?;
                             Quadric::new(DMat4::from_cols_array(&arr).transpose()).map_err(wrap)?
@@ -695,12 +760,26 @@ impl SceneSpec {
                                 "cone" => Quadric::cone(*center, s(0).to_radians()),
                                 "paraboloid" => Quadric::paraboloid(*center, s(0)),
                                 "hyperboloid" => Quadric::hyperboloid(*center, s(0), s(1)),
-                                other => return Err(invalid(format!("{loc}.shape"), format!("{other:?} is unknown (sphere, ellipsoid, cylinder, cone, paraboloid, hyperboloid)"))),
+                                other => {
+                                    return Err(invalid(
+                                        format!("{loc}.shape"),
+                                        bi(
+                                            format!("{other:?} is unknown (sphere, ellipsoid, cylinder, cone, paraboloid, hyperboloid)"),
+                                            format!("{other:?} é desconhecida (sphere, ellipsoid, cylinder, cone, paraboloid, hyperboloid)"),
+                                        ),
+                                    ));
+                                }
                             }
                             .map_err(wrap)?
                         }
                         (None, None) => {
-                            return Err(invalid(loc, "a quadric needs \"shape\" or \"q\""));
+                            return Err(invalid(
+                                loc,
+                                bi(
+                                    "a quadric needs \"shape\" or \"q\"",
+                                    "uma quádrica precisa de \"shape\" ou \"q\"",
+                                ),
+                            ));
                         }
                     };
                     (
@@ -717,27 +796,31 @@ impl SceneSpec {
                     let big = crate::error::positive("major", *major).map_err(wrap)?;
                     let small = crate::error::positive("minor", *minor).map_err(wrap)?;
                     if small >= big || !center.is_finite() {
-                        return Err(invalid(loc, "expected a finite centre and minor < major"));
+                        return Err(invalid(
+                            loc,
+                            bi(
+                                "expected a finite centre and minor < major",
+                                "esperados um centro finito e minor < major",
+                            ),
+                        ));
                     }
-                    (
-                        Shape::Torus(*center, big, small),
-                        find(&loc, material)?,
-                    )
+                    (Shape::Torus(*center, big, small), find(&loc, material)?)
                 }
             };
-            objects.push(Object {
-                shape,
-                material,
-            });
+            objects.push(Object { shape, material });
         }
         let colour = |c: &Color, loc: &str| -> Result<[f64; 3]> {
             let v = c.rgb();
             if v.iter().all(|x| x.is_finite() && *x >= 0.0) {
                 Ok(v)
             } else {
+                let c = components(&v);
                 Err(invalid(
                     loc.into(),
-                    format!("= {v:?} (expected finite values ≥ 0)"),
+                    bi(
+                        format!("= {} (expected finite values ≥ 0)", c.en),
+                        format!("= {} (esperados valores finitos ≥ 0)", c.pt),
+                    ),
                 ))
             }
         };
