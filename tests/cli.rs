@@ -120,6 +120,115 @@ fn language_from_the_environment_and_the_flag() {
         .stdout
         .clone();
     assert!(String::from_utf8_lossy(&en).contains("Exercise 6.1"));
+    // C and POSIX mean English, whatever LANG says: the first variable set decides.
+    for c in ["C", "POSIX"] {
+        let key = luz()
+            .env("LC_ALL", c)
+            .env("LANG", "pt_BR.UTF-8")
+            .arg("key")
+            .assert()
+            .success()
+            .get_output()
+            .stdout
+            .clone();
+        let key = String::from_utf8_lossy(&key);
+        assert!(
+            key.starts_with("Exercise 6.1"),
+            "LC_ALL={c}: {}",
+            &key[..40]
+        );
+    }
+    // An empty LC_ALL is not set: LC_MESSAGES, then LANG.
+    let msgs = luz()
+        .env("LC_ALL", "")
+        .env("LC_MESSAGES", "pt_BR.UTF-8")
+        .env("LANG", "en_US.UTF-8")
+        .args(["solve", "6.1"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    assert!(String::from_utf8_lossy(&msgs).contains("Exercício 6.1"));
+}
+
+/// Exit 2 with `needle` in the Portuguese message.
+fn fails_pt(args: &[&str], needle: &str) {
+    let a = luz().env("LANG", "pt_BR.UTF-8").args(args).assert().code(2);
+    let o = a.get_output();
+    assert!(o.stdout.is_empty());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains(needle), "expected {needle:?} in {err:?}");
+}
+
+#[test]
+fn errors_speak_the_users_language() {
+    fails_pt(
+        &["solve", "6.23"],
+        "não existe; os exercícios são de 6.1 a 6.22",
+    );
+    fails_pt(
+        &["solve", "6.5", "--set", "theta=abc"],
+        "esperado um número",
+    );
+    fails_pt(
+        &["solve", "6.5", "--set", "n_glass=-1"],
+        "está fora do domínio",
+    );
+    fails_pt(&["solve", "--file", "/no/such/file.json"], "não existe");
+    fails_pt(&["calc", "snell", "n1=1"], "precisa de n2=…");
+    fails_pt(
+        &["solve", "6.5", "--format", "xml"],
+        "valor inválido \"xml\" para --format",
+    );
+    fails_pt(&["solve", "6.5", "--bogus"], "argumento inesperado");
+    fails_pt(
+        &["study", "intersect", "--reps", "0"],
+        "fora do intervalo aceito",
+    );
+    fails_pt(
+        &["solve", "6.1", "--set", "I=1e308"],
+        "não é um número finito",
+    );
+    // The flag decides for the messages too.
+    fails(&["solve", "6.23", "--lang", "en"], "does not exist");
+    let bad = std::env::temp_dir().join(format!("luz-bad-{}.json", std::process::id()));
+    std::fs::write(&bad, r#"{"id": "6.1", "section": "6.1", "title": 3}"#).unwrap();
+    fails_pt(&["solve", "--file", bad.to_str().unwrap()], "tipo inválido");
+    std::fs::remove_file(&bad).unwrap();
+}
+
+#[test]
+fn portuguese_input_takes_the_decimal_comma() {
+    let pt = luz()
+        .env("LANG", "pt_BR.UTF-8")
+        .args(["solve", "6.4", "--set", "n=1,25", "--format", "json"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let v: serde_json::Value = serde_json::from_slice(&pt).unwrap();
+    assert_eq!(v["answers"][0]["value"], 2.4e8);
+    let vec = stdout(&[
+        "calc",
+        "plane-hit",
+        "origin=0;0;0,5",
+        "dir=0,0,-1",
+        "point=0,0,0",
+        "normal=0,0,1",
+        "--lang",
+        "pt",
+        "--format",
+        "json",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(&vec).unwrap();
+    assert_eq!(v["answers"][1]["value"], 0.5);
+    // English keeps the comma for vectors only.
+    fails(
+        &["solve", "6.4", "--set", "n=1,25", "--lang", "en"],
+        "1,25 has a decimal comma: write it with a point (1.25)",
+    );
 }
 
 #[test]

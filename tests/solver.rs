@@ -484,39 +484,3 @@ fn calculator_formulas() {
             .contains("NAME=VALUE")
     );
 }
-
-#[test]
-fn latex_key_compiles_when_pdflatex_is_installed() {
-    // pdflatex is not a dependency of luz; where it is installed (apt-get install
-    // texlive-latex-base), the answer key must compile in both languages.
-    let Ok(status) = std::process::Command::new("pdflatex")
-        .arg("--version")
-        .output()
-    else {
-        eprintln!("pdflatex not installed: the LaTeX key was checked for characters only");
-        return;
-    };
-    assert!(status.status.success());
-    let dir = std::env::temp_dir().join(format!("luz-latex-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    for lang in [Lang::En, Lang::Pt] {
-        let tex = render(&answer_key(lang).unwrap(), Format::Latex, lang, false).unwrap();
-        let name = format!("key-{lang:?}");
-        std::fs::write(dir.join(format!("{name}.tex")), tex).unwrap();
-        let out = std::process::Command::new("pdflatex")
-            .args([
-                "-interaction=nonstopmode",
-                "-halt-on-error",
-                &format!("{name}.tex"),
-            ])
-            .current_dir(&dir)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stdout)
-        );
-        assert!(dir.join(format!("{name}.pdf")).exists());
-    }
-}

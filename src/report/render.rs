@@ -324,7 +324,7 @@ fn md_text(text: &str) -> String {
 ///
 /// ```
 /// use luz::report::render::markdown_math;
-/// assert_eq!(markdown_math(r"a\,b \{x\} \\ c < d"), r"a\thinspace b \lbrace x\rbrace  \cr  c \lt  d");
+/// assert_eq!(markdown_math(r"a\,b \{x\} \\ c < d"), r"a\thinspace b \lbrace x\rbrace \cr c \lt d");
 /// ```
 #[must_use]
 pub fn markdown_math(latex: &str) -> String {
@@ -358,10 +358,11 @@ pub fn markdown_math(latex: &str) -> String {
             _ => out.push(c),
         }
     }
-    // Tidy: a named command's trailing space before a brace or a space is harmless but noisy.
-    out.replace(r"\thinspace  ", r"\thinspace ")
-        .replace(r"\lbrace  ", r"\lbrace ")
-        .replace(r"\rbrace  ", r"\rbrace ")
+    // One space where the replacements left two (TeX ignores them; Markdown would too).
+    out.split(' ')
+        .filter(|w| !w.is_empty())
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
 /// A number for LaTeX math: `2\times10^{8}`, and the decimal comma braced (`0{,}5`) so that

@@ -423,6 +423,15 @@ fn parse_value(
                 ));
             }
             let suffix = suffix.trim();
+            if suffix.starts_with(',') && suffix[1..].starts_with(|c: char| c.is_ascii_digit()) {
+                return Err(err(
+                    format!(
+                        "{t} has a decimal comma: write it with a point ({}), or use --lang pt",
+                        t.replacen(',', ".", 1)
+                    ),
+                    format!("{t}: use a vírgula decimal só em português (--lang pt)"),
+                ));
+            }
             if suffix.is_empty() || suffix == unit {
                 return Ok(GivenValue::Number(x));
             }

@@ -146,7 +146,10 @@ pub(crate) fn ex_6_18(i: &Inputs, w: &mut Work) -> Result<()> {
             "Cross-check with the watertight ray–triangle test (Woop et al.):",
             "Conferência com o teste raio–triângulo estanque (Woop et al.):",
         ))
-        .math("hit?", r"\text{hit?}")
+        .math(
+            w.lang.pick("hit?", "acerta?"),
+            w.lang.pick(r"\text{hit?}", r"\text{acerta?}"),
+        )
         .value(
             Value::Text(if wt.is_some() {
                 w.t("hit", "acerta")
@@ -282,18 +285,33 @@ pub(crate) fn ex_6_21(i: &Inputs, w: &mut Work) -> Result<()> {
         "Four arbitrary vertex values do not lie on one plane, so on a quadrilateral the result depends on which edges the scanline crosses: rotating the polygon, or scanning by columns instead of rows, changes it.",
         "Quatro valores arbitrários não estão num plano, então num quadrilátero o resultado depende de quais arestas a linha de varredura cruza: girar o polígono, ou varrer por colunas em vez de linhas, o muda.",
     ));
-    if i.assumed("p") {
-        w.assume(w.t(
-            "the figure (Foley, Fig. 16.20) is not reproduced; the demonstration uses the diamond (1,0), (0,1), (−1,0), (0,−1) and the triangle (1,0), (0,1), (−1,0), at the point p = (0, 0.5) (--set p=…, quad_values=…, triangle_values=…).",
-            "a figura (Foley, Fig. 16.20) não está reproduzida; a demonstração usa o losango (1,0), (0,1), (−1,0), (0,−1) e o triângulo (1,0), (0,1), (−1,0), no ponto p = (0, 0,5) (--set p=…, quad_values=…, triangle_values=…).",
-        ));
-    }
     let quad = [
         DVec2::new(1.0, 0.0),
         DVec2::new(0.0, 1.0),
         DVec2::new(-1.0, 0.0),
         DVec2::new(0.0, -1.0),
     ];
+    if i.assumed("p") {
+        let list = |v: &[DVec2]| {
+            v.iter()
+                .map(|p| w.vector(&[p.x, p.y]))
+                .collect::<Vec<_>>()
+                .join(w.lang.pick(", ", "; "))
+        };
+        let p = i.vec2("p");
+        w.assume(format!(
+            "{} {} {} {}, {} p = {} (--set p=…, quad_values=…, triangle_values=…).",
+            w.t(
+                "the figure (Foley, Fig. 16.20) is not reproduced; the demonstration uses the diamond",
+                "a figura (Foley, Fig. 16.20) não está reproduzida; a demonstração usa o losango"
+            ),
+            list(&quad),
+            w.t("and the triangle", "e o triângulo"),
+            list(&quad[..3]),
+            w.t("at the point", "no ponto"),
+            w.vector(&[p.x, p.y]),
+        ));
+    }
     let tri = [quad[0], quad[1], quad[2]];
     let qr = gouraud_scanline(&quad, &qv, p, ScanOrder::Rows)?;
     let qc = gouraud_scanline(&quad, &qv, p, ScanOrder::Columns)?;

@@ -81,7 +81,16 @@ pub(crate) fn ex_6_15(i: &Inputs, w: &mut Work) -> Result<()> {
         side_cell_delta(h / 2.0, h / 2.0, h * h),
     );
     w.push(Step::new(format!("{} N = {}:", w.t("The real deltas of a hemicube of resolution", "Os fatores reais de um semicubo de resolução"), n))
-.math("ΔF_top = ΔA/(π(x² + y² + 1)²), ΔF_side = z ΔA/(π(y² + z² + 1)²)", r"\Delta F_{top} = \frac{\Delta A}{\pi(x^2+y^2+1)^2},\quad \Delta F_{side} = \frac{z\,\Delta A}{\pi(y^2+z^2+1)^2}")
+.math(
+            w.lang.pick(
+                "ΔF_top = ΔA/(π(x² + y² + 1)²), ΔF_side = z ΔA/(π(y² + z² + 1)²)",
+                "ΔF_topo = ΔA/(π(x² + y² + 1)²); ΔF_lado = z ΔA/(π(y² + z² + 1)²)",
+            ),
+            w.lang.pick(
+                r"\Delta F_{top} = \frac{\Delta A}{\pi(x^2+y^2+1)^2},\quad \Delta F_{side} = \frac{z\,\Delta A}{\pi(y^2+z^2+1)^2}",
+                r"\Delta F_{topo} = \frac{\Delta A}{\pi(x^2+y^2+1)^2},\quad \Delta F_{lado} = \frac{z\,\Delta A}{\pi(y^2+z^2+1)^2}",
+            ),
+        )
 .value(Value::points([(w.t("top centre", "centro do topo"), vec![centre]), (w.t("top corner", "canto do topo"), vec![corner]), (w.t("side, bottom cell", "lateral, célula inferior"), vec![side])]), ""));
     steps::hemicube_sum(w, n)?;
     w.answer("F_ij", Value::Number(f), "");

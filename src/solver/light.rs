@@ -271,7 +271,10 @@ pub(crate) fn ex_6_7(i: &Inputs, w: &mut Work) -> Result<()> {
     let r45 = optics::fresnel_reflectance(1.0, n, (PI / 4.0).cos())?;
     let rough = r45 * r45;
     w.push(Step::new(w.t("In a 90° groove the ray meets one wall at 45°, then the other at 45°, and leaves; each bounce keeps only the fraction R(45°) (Fresnel, unpolarised).", "Num sulco de 90° o raio encontra uma parede a 45°, depois a outra a 45°, e sai; cada reflexão guarda só a fração R(45°) (Fresnel, não polarizada)."))
-.math("R_rough = R(45°)²", r"R_{rough} = R(45^\circ)^2")
+.math(
+            w.lang.pick("R_rough = R(45°)²", "R_rugosa = R(45°)²"),
+            w.lang.pick(r"R_{rough} = R(45^\circ)^2", r"R_{rugosa} = R(45^\circ)^2"),
+        )
 .with(format!("{}²", w.num(r45)))
 .value(Value::Number(rough), ""));
     w.push(
@@ -280,10 +283,16 @@ pub(crate) fn ex_6_7(i: &Inputs, w: &mut Work) -> Result<()> {
             "Absorção de cada superfície, 1 − R:",
         ))
         .math(
-            "A_polished = 1 − R, A_rough = 1 − R_rough",
-            r"A_{pol} = 1 - R,\quad A_{rough} = 1 - R_{rough}",
+            w.lang.pick(
+                "A_polished = 1 − R, A_rough = 1 − R_rough",
+                "A_polida = 1 − R; A_rugosa = 1 − R_rugosa",
+            ),
+            w.lang.pick(
+                r"A_{polished} = 1 - R,\quad A_{rough} = 1 - R_{rough}",
+                r"A_{polida} = 1 - R,\quad A_{rugosa} = 1 - R_{rugosa}",
+            ),
         )
-        .with(format!("1 − {} ; 1 − {}", w.num(r0), w.num(rough)))
+        .with(format!("1 − {}; 1 − {}", w.num(r0), w.num(rough)))
         .value(
             Value::points([
                 (absorption_labels(w).0, vec![1.0 - r0]),

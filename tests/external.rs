@@ -1,0 +1,197 @@
+//! Checks that need tools outside Rust: pdflatex and pdffonts (TeX Live, poppler), pandoc and
+//! mdBook. They are `#[ignore]`d so that `cargo test` needs only Rust; `.ci/run` installs the
+//! tools (pinned Debian packages, and mdBook from crates.io) and runs them with
+//! `cargo test --test external -- --ignored`. A missing tool fails the test: none of them
+//! passes by skipping.
+
+use luz::report::render::{Format, render};
+use luz::report::{Lang, Solution};
+use luz::solver::{answer_key, calc::calc, solve};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn run(dir: &Path, program: &str, args: &[&str]) -> String {
+    let out = Command::new(program)
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .unwrap_or_else(|e| {
+            panic!("{program} is needed for this check (.ci/run installs it): {e}")
+        });
+    assert!(
+        out.status.success(),
+        "{program} {args:?} failed:\n{}\n{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("luz-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Everything the checks render: the key, and the calculator's structured outputs.
+fn everything(lang: Lang) -> Vec<Solution> {
+    let mut all = answer_key(lang).unwrap();
+    let phong = [
+        "N=0,0,1", "L=1,1,1", "V=0,1,1", "kd=0.6", "ks=0.3", "n=10", "I=1",
+    ];
+    all.push(calc("phong", &phong, lang).unwrap());
+    all.push(
+        calc(
+            "quadric-hit",
+            &["origin=-5,0,0", "dir=1,0,0", "shape=cylinder"],
+            lang,
+        )
+        .unwrap(),
+    );
+    all
+}
+
+#[test]
+#[ignore = "needs pdflatex and pdffonts; run by .ci/run"]
+fn latex_key_compiles_with_vector_fonts_in_both_languages() {
+    let dir = scratch("latex");
+    for lang in [Lang::En, Lang::Pt] {
+        let tex = render(&everything(lang), Format::Latex, lang, false).unwrap();
+        let name = format!("key-{lang:?}");
+        std::fs::write(dir.join(format!("{name}.tex")), tex).unwrap();
+        run(
+            &dir,
+            "pdflatex",
+            &[
+                "-interaction=nonstopmode",
+                "-halt-on-error",
+                &format!("{name}.tex"),
+            ],
+        );
+        let fonts = run(&dir, "pdffonts", &[&format!("{name}.pdf")]);
+        assert!(
+            !fonts.contains("Type 3"),
+            "bitmap fonts in the {lang:?} key:\n{fonts}"
+        );
+        assert!(fonts.contains("LMRoman"), "not Latin Modern:\n{fonts}");
+        // The PDF copies as text: words whole, commands pasteable.
+        let text = run(&dir, "pdftotext", &[&format!("{name}.pdf"), "-"]);
+        let flux = lang.pick("flux", "fluxo");
+        assert!(text.contains(flux), "{flux:?} does not copy out of the PDF");
+        assert!(text.contains("--set"), "--set is not typeset verbatim");
+        assert!(!text.contains("–set"), "--set became an en dash");
+        // babel's shorthands are off: a closing quotation mark keeps the space after it.
+        let quoted = lang.pick("candelas\" is read", "candelas\" é lido");
+        assert!(text.contains(quoted), "{quoted:?} lost its space");
+        let log = String::from_utf8_lossy(&std::fs::read(dir.join(format!("{name}.log"))).unwrap())
+            .into_owned();
+        assert!(
+            !log.contains("Missing character"),
+            "a character has no glyph"
+        );
+    }
+}
+
+/// The display-math blocks of a Markdown page, in order.
+fn display_math(markdown: &str) -> Vec<String> {
+    markdown
+        .split("$$")
+        .skip(1)
+        .step_by(2)
+        .map(|m| m.trim().to_string())
+        .collect()
+}
+
+fn html_unescape(s: &str) -> String {
+    s.replace("&lt;", "<")
+        .replace("&gt;", ">")
+        .replace("&quot;", "\"")
+        .replace("&#39;", "'")
+        .replace("&amp;", "&")
+}
+
+#[test]
+#[ignore = "needs pandoc; run by .ci/run"]
+fn markdown_math_survives_pandoc_and_commonmark() {
+    let dir = scratch("pandoc");
+    for lang in [Lang::En, Lang::Pt] {
+        let md = render(&everything(lang), Format::Markdown, lang, false).unwrap();
+        std::fs::write(dir.join("key.md"), &md).unwrap();
+        let want = display_math(&md);
+        assert!(want.len() > 50, "{} display blocks", want.len());
+        // pandoc's Markdown (tex_math_dollars) and GitHub-flavoured CommonMark with dollar
+        // math: every block becomes display math, with its TeX intact.
+        for from in ["markdown", "gfm+tex_math_dollars"] {
+            let html = run(
+                &dir,
+                "pandoc",
+                &[
+                    "-f",
+                    from,
+                    "-t",
+                    "html",
+                    "--mathjax",
+                    "--wrap=none",
+                    "key.md",
+                ],
+            );
+            let got: Vec<String> = html
+                .split(r#"<span class="math display">\["#)
+                .skip(1)
+                .map(|m| {
+                    html_unescape(m.split(r"\]</span>").next().unwrap())
+                        .trim()
+                        .to_string()
+                })
+                .collect();
+            assert_eq!(got.len(), want.len(), "{from}: math blocks lost");
+            for (g, w) in got.iter().zip(&want) {
+                assert_eq!(g, w, "{from} changed a formula");
+            }
+            assert!(!html.contains("$$"), "{from}: raw $$ left");
+        }
+        // Plain CommonMark (what mdBook's renderer does before MathJax reads the page): the
+        // blocks must come through as text unchanged, with no backslash or emphasis eaten.
+        let html = html_unescape(&run(
+            &dir,
+            "pandoc",
+            &["-f", "commonmark", "-t", "html", "--wrap=none", "key.md"],
+        ));
+        for w in &want {
+            assert!(html.contains(w.as_str()), "CommonMark changed {w:?}");
+        }
+    }
+}
+
+#[test]
+#[ignore = "needs mdBook; run by .ci/run"]
+fn book_pages_keep_their_math_in_mdbook() {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let out = scratch("book");
+    let dest = out.to_str().unwrap();
+    run(&root, "mdbook", &["build", "book", "--dest-dir", dest]);
+    for id in ["6.5", "6.11", "6.20", "6.22"] {
+        let md = render(
+            &[solve(&luz::solver::builtin(id).unwrap(), Lang::En).unwrap()],
+            Format::Markdown,
+            Lang::En,
+            false,
+        )
+        .unwrap();
+        let html = html_unescape(
+            &std::fs::read_to_string(out.join(format!("exercises/{id}.html"))).unwrap(),
+        );
+        for w in display_math(&md) {
+            assert!(
+                html.contains(&format!("$$ {w} $$")),
+                "{id}: mdBook changed {w:?}"
+            );
+        }
+        if md.contains("--set") {
+            assert!(
+                html.contains("<code>--set"),
+                "{id}: a command is not in a code span"
+            );
+        }
+    }
+}
