@@ -67,7 +67,7 @@ fn words(lang: Lang) -> Words {
 fn with_unit(text: String, v: &Value, unit: &str) -> String {
     if unit.is_empty() || text.is_empty() || matches!(v, Value::Text(_)) {
         text
-    } else if unit == "°" {
+    } else if unit == "°" || unit == "deg" {
         format!("{text}°")
     } else {
         format!("{text} {unit}")

@@ -327,7 +327,14 @@ fn snell(i: &Inputs, w: &mut Work) -> Result<()> {
         "Lei de Snell, n₁ sin θᵢ = n₂ sin θₜ:",
     );
     let tir = w.t("total internal reflection", "reflexão total interna");
-    let answer = match steps::snell(w, text, i.angle("theta"), from, to, &tir)? {
+    let answer = match steps::snell(
+        w,
+        text,
+        i.angle("theta"),
+        [from, to],
+        steps::INCIDENT_REFRACTED,
+        &tir,
+    )? {
         Refraction::Transmitted(t) => Value::Number(t.to_degrees()),
         Refraction::TotalInternalReflection => Value::Text(tir),
     };

@@ -1,7 +1,7 @@
 //! Exercises 6.1–6.9 and 6.16: photometry, Snell's law and Fresnel (§6.1, §6.4).
 
 use super::exercise::{Inputs, Kind, Spec, spec};
-use super::steps::{self, Medium};
+use super::steps::{self, Angles, Medium};
 use crate::error::Result;
 use crate::optics::{self, Refraction};
 use crate::photometry;
@@ -125,7 +125,18 @@ fn cube_emergence(w: &mut Work, theta: f64, n_glass: f64, n_out: f64, exit: &str
         "total internal reflection at the top face (the ray does not enter)",
         "reflexão total interna na face superior (o raio não entra)",
     );
-    let Refraction::Transmitted(inside) = steps::snell(w, text, theta, out, glass, &tir)? else {
+    let Refraction::Transmitted(inside) = steps::snell(
+        w,
+        text,
+        theta,
+        [out, glass],
+        Angles {
+            incident: ("θ", r"\theta"),
+            refracted: ("θₜ", r"\theta_t"),
+        },
+        &tir,
+    )?
+    else {
         return Ok(Value::Text(tir));
     };
     let at_exit = if exit == "bottom" {
@@ -170,10 +181,22 @@ fn cube_emergence(w: &mut Work, theta: f64, n_glass: f64, n_out: f64, exit: &str
         "total internal reflection (no emergence)",
         "reflexão total interna (não emerge)",
     );
-    Ok(match steps::snell(w, text, at_exit, glass, out, &tir)? {
-        Refraction::Transmitted(e) => Value::Number(e.to_degrees()),
-        Refraction::TotalInternalReflection => Value::Text(tir),
-    })
+    Ok(
+        match steps::snell(
+            w,
+            text,
+            at_exit,
+            [glass, out],
+            Angles {
+                incident: ("θ_exit", r"\theta_{exit}"),
+                refracted: ("θ_e", r"\theta_e"),
+            },
+            &tir,
+        )? {
+            Refraction::Transmitted(e) => Value::Number(e.to_degrees()),
+            Refraction::TotalInternalReflection => Value::Text(tir),
+        },
+    )
 }
 
 pub(crate) fn ex_6_5(i: &Inputs, w: &mut Work) -> Result<()> {

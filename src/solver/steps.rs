@@ -26,16 +26,31 @@ pub(crate) struct Medium<'a> {
     pub(crate) n: f64,
 }
 
+/// How a step names the angles of incidence and refraction, in Unicode and in LaTeX.
+#[derive(Clone, Copy)]
+pub(crate) struct Angles<'a> {
+    pub(crate) incident: (&'a str, &'a str),
+    pub(crate) refracted: (&'a str, &'a str),
+}
+
+/// θᵢ and θₜ.
+pub(crate) const INCIDENT_REFRACTED: Angles = Angles {
+    incident: ("θᵢ", r"\theta_i"),
+    refracted: ("θₜ", r"\theta_t"),
+};
+
 /// Snell's law from `from` into `to` at incidence `theta` (radians), as one step that says
-/// `text`; total internal reflection is stated as `tir` and returned as such.
+/// `text` with the angles named by `angles`; total internal reflection is stated as `tir` and
+/// returned as such.
 pub(crate) fn snell(
     w: &mut Work,
     text: String,
     theta: f64,
-    from: Medium,
-    to: Medium,
+    [from, to]: [Medium; 2],
+    angles: Angles,
     tir: &str,
 ) -> Result<Refraction<f64>> {
+    let ((i, i_tex), (t, t_tex)) = (angles.incident, angles.refracted);
     let r = optics::snell(theta, from.n, to.n)?;
     let ratio = format!(
         "{} · sin {}° / {}",
@@ -44,20 +59,20 @@ pub(crate) fn snell(
         w.num(to.n)
     );
     let step = match r {
-        Refraction::Transmitted(t) => Step::new(text)
+        Refraction::Transmitted(refracted) => Step::new(text)
             .math(
-                &format!("θₜ = asin({} sin θ / {})", from.name, to.name),
+                &format!("{t} = asin({} sin {i} / {})", from.name, to.name),
                 &format!(
-                    r"\theta_t = \arcsin\frac{{{}\sin\theta}}{{{}}}",
+                    r"{t_tex} = \arcsin\frac{{{}\sin {i_tex}}}{{{}}}",
                     from.tex, to.tex
                 ),
             )
             .with(format!("asin({ratio})"))
-            .value(Value::Number(t.to_degrees()), "°"),
+            .value(Value::Number(refracted.to_degrees()), "°"),
         Refraction::TotalInternalReflection => Step::new(text)
             .math(
-                &format!("{} sin θ / {} > 1", from.name, to.name),
-                &format!(r"\frac{{{}\sin\theta}}{{{}}} > 1", from.tex, to.tex),
+                &format!("{} sin {i} / {} > 1", from.name, to.name),
+                &format!(r"\frac{{{}\sin {i_tex}}}{{{}}} > 1", from.tex, to.tex),
             )
             .with(format!("{ratio} = {}", w.num(from.n * theta.sin() / to.n)))
             .value(Value::Text(tir.to_string()), ""),
