@@ -129,37 +129,51 @@ pub fn run(a: &Args) -> Result<String, Failure> {
     if a.stats {
         let total = counts.total();
         let l = a.lang;
-        let rate = total as f64 / seconds / 1e6;
-        return Ok(match l {
-            Lang::En => format!(
-                "{} × {} pixels, {} sample(s) per pixel, {} thread(s): {} s\nrays: {} primary, {} shadow, {} reflected, {} refracted, {} in all\n{} million rays per second\n",
-                image.width(),
-                image.height(),
-                a.samples * a.samples,
-                pool.current_num_threads(),
-                l.num(seconds),
-                counts.primary,
-                counts.shadow,
-                counts.reflected,
-                counts.refracted,
-                total,
-                l.num(rate)
-            ),
-            Lang::Pt => format!(
-                "{} × {} pixels, {} amostra(s) por pixel, {} thread(s): {} s\nraios: {} primários, {} de sombra, {} refletidos, {} refratados, {} no total\n{} milhões de raios por segundo\n",
-                image.width(),
-                image.height(),
-                a.samples * a.samples,
-                pool.current_num_threads(),
-                l.num(seconds),
-                counts.primary,
-                counts.shadow,
-                counts.reflected,
-                counts.refracted,
-                total,
-                l.num(rate)
-            ),
-        });
+        let words: [&str; 8] = match l {
+            Lang::En => [
+                "sample(s) per pixel",
+                "rays",
+                "primary",
+                "shadow",
+                "reflected",
+                "refracted",
+                "in all",
+                "million rays per second",
+            ],
+            Lang::Pt => [
+                "amostra(s) por pixel",
+                "raios",
+                "primários",
+                "de sombra",
+                "refletidos",
+                "refratados",
+                "no total",
+                "milhões de raios por segundo",
+            ],
+        };
+        let [
+            per_pixel,
+            rays,
+            primary,
+            shadow,
+            reflected,
+            refracted,
+            in_all,
+            rate,
+        ] = words;
+        return Ok(format!(
+            "{} × {} pixels, {} {per_pixel}, {} thread(s): {} s\n{rays}: {} {primary}, {} {shadow}, {} {reflected}, {} {refracted}, {total} {in_all}\n{} {rate}\n",
+            image.width(),
+            image.height(),
+            a.samples * a.samples,
+            pool.current_num_threads(),
+            l.num(seconds),
+            counts.primary,
+            counts.shadow,
+            counts.reflected,
+            counts.refracted,
+            l.num(total as f64 / seconds / 1e6)
+        ));
     }
     Ok(String::new())
 }

@@ -36,21 +36,11 @@ pub(crate) fn ex_6_10(i: &Inputs, w: &mut Work) -> Result<()> {
         Step::new(w.t("Collecting terms:", "Agrupando os termos:"))
             .formula(formula::REFLECTION_VECTOR),
     );
-    let r = local::reflection_vector(n, l)?;
-    w.push(
-        Step::new(w.t(
-            "Numerical check with the given N and L:",
-            "Verificação numérica com os N e L dados:",
-        ))
-        .formula(formula::REFLECTION_VECTOR)
-        .with(format!(
-            "2 · {} · {} − {}",
-            w.vec3(n),
-            w.num(n.dot(l)),
-            w.vec3(l)
-        ))
-        .value(v3(r), ""),
+    let text = w.t(
+        "Numerical check with the given N and L:",
+        "Verificação numérica com os N e L dados:",
     );
+    let r = steps::reflection_vector(w, text, n, l)?;
     w.push(Step::new(w.t("Same angle with N (N·R = N·L), unit length, and in the plane of N and L ((N × L)·R = 0):", "Mesmo ângulo com N (N·R = N·L), comprimento unitário, e no plano de N e L ((N × L)·R = 0):"))
 .math("(N·R, N·L, |R|, (N × L)·R)", r"(N\cdot R,\ N\cdot L,\ |R|,\ (N\times L)\cdot R)")
 .value(Value::points([("N·R", vec![n.dot(r)]), ("N·L", vec![n.dot(l)]), ("|R|", vec![r.length()]), ("(N × L)·R", vec![n.cross(l).dot(r)])]), ""));

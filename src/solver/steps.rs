@@ -236,6 +236,12 @@ pub(crate) fn plane(w: &mut Work, ray: &Ray, p0: DVec3, n: DVec3) -> Result<()> 
         .value(Value::Number(nd), ""),
     );
     let meets = w.t("meets", "intersecta");
+    let t_substituted = format!(
+        "{} · {} / {}",
+        w.vec3(n),
+        w.vec3(p0 - ray.origin),
+        w.numc(nd)
+    );
     match intersect_plane(ray, p0, n, 0.0)? {
         PlaneIntersection::Hit(h) => {
             w.push(
@@ -244,12 +250,7 @@ pub(crate) fn plane(w: &mut Work, ray: &Ray, p0: DVec3, n: DVec3) -> Result<()> 
                     "O parâmetro do raio no plano:",
                 ))
                 .formula(formula::PLANE_T)
-                .with(format!(
-                    "{} · {} / {}",
-                    w.vec3(n),
-                    w.vec3(p0 - ray.origin),
-                    w.numc(nd)
-                ))
+                .with(t_substituted)
                 .value(Value::Number(h.t), ""),
             );
             w.push(
@@ -283,12 +284,7 @@ pub(crate) fn plane(w: &mut Work, ray: &Ray, p0: DVec3, n: DVec3) -> Result<()> 
                     "A reta encontra o plano atrás da origem do raio (t ≤ 0): o raio não.",
                 ))
                 .formula(formula::PLANE_T)
-                .with(format!(
-                    "{} · {} / {}",
-                    w.vec3(n),
-                    w.vec3(p0 - ray.origin),
-                    w.numc(nd)
-                ))
+                .with(t_substituted)
                 .value(Value::Number(t), ""),
             );
             let no = w.t(
@@ -435,6 +431,23 @@ pub(crate) fn sphere(w: &mut Work, sphere: &Sphere, ray: &Ray, method: SphereMet
     Ok(())
 }
 
+/// Phong's R = 2N(N·L) − L for unit N and L (Exercise 6.10), as a step that says `text`.
+pub(crate) fn reflection_vector(w: &mut Work, text: String, n: DVec3, l: DVec3) -> Result<DVec3> {
+    let r = local::reflection_vector(n, l)?;
+    w.push(
+        Step::new(text)
+            .formula(formula::REFLECTION_VECTOR)
+            .with(format!(
+                "2 · {} · {} − {}",
+                w.vec3(n),
+                w.num(n.dot(l)),
+                w.vec3(l)
+            ))
+            .value(v3(r), ""),
+    );
+    Ok(r)
+}
+
 /// N·L, the specular vector (Phong's R, or Blinn's H when `blinn`) and the specular cosine
 /// for unit N, L, V, as steps; returns (N·L, the vector, the cosine).
 pub(crate) fn specular_vectors(
@@ -465,18 +478,8 @@ pub(crate) fn specular_vectors(
         );
         (h, ("N·H", r"N\cdot H", n))
     } else {
-        let r = local::reflection_vector(n, l)?;
-        w.push(
-            Step::new(w.t("Reflection vector:", "Vetor de reflexão:"))
-                .formula(formula::REFLECTION_VECTOR)
-                .with(format!(
-                    "2 · {} · {} − {}",
-                    w.vec3(n),
-                    w.num(n.dot(l)),
-                    w.vec3(l)
-                ))
-                .value(v3(r), ""),
-        );
+        let text = w.t("Reflection vector:", "Vetor de reflexão:");
+        let r = reflection_vector(w, text, n, l)?;
         (r, ("R·V", r"R\cdot V", v))
     };
     let (symbol, tex, other) = cosine;
