@@ -97,12 +97,24 @@ fn incidence_angle(theta: f64) -> Result<f64> {
 /// cos θₜ from cos θᵢ by Snell's law, or total internal reflection.
 /// sin²θₜ = (n₁/n₂)² (1 − cos²θᵢ), cos θₜ = √(1 − sin²θₜ).
 fn cos_transmitted(n1: f64, n2: f64, cos_i: f64) -> Refraction<f64> {
+    if n1 == n2 {
+        // No interface: the light goes straight on (and 1 − (1 − cos²) would lose cos²).
+        return Refraction::Transmitted(cos_i);
+    }
+    // cos²θₜ = 1 − (n₁/n₂)² sin²θᵢ = (1 − (n₁/n₂)²) + (n₁/n₂)² cos²θᵢ: no 1 − cos² to round
+    // away a small cos θᵢ (grazing incidence).
     let ratio = n1 / n2;
-    let sin2_t = ratio * ratio * (1.0 - cos_i * cos_i).max(0.0);
-    if sin2_t > 1.0 + GRAZING_SLACK {
+    let rc = ratio * cos_i;
+    let cos2_t = ratio.mul_add(-ratio, 1.0) + rc * rc;
+    cos_from_cos2(cos2_t)
+}
+
+/// cos θₜ from cos²θₜ, total internal reflection below −[`GRAZING_SLACK`].
+fn cos_from_cos2(cos2_t: f64) -> Refraction<f64> {
+    if cos2_t < -GRAZING_SLACK {
         Refraction::TotalInternalReflection
     } else {
-        Refraction::Transmitted(safe_sqrt(1.0 - sin2_t))
+        Refraction::Transmitted(safe_sqrt(cos2_t))
     }
 }
 
@@ -342,7 +354,7 @@ pub struct Fresnel {
     pub transmittance_s: f64,
     /// T_p = (n₂ cos θₜ)/(n₁ cos θᵢ) t_p² = 1 − R_p.
     pub transmittance_p: f64,
-    /// Unpolarised T = 1 − R: the chapter's "Fresnel transmittance" F_t.
+    /// Unpolarised T = (T_s + T_p)/2 = 1 − R: the chapter's "Fresnel transmittance" F_t.
     pub transmittance: f64,
     /// cos θₜ, or `None` under total internal reflection (then R = 1, T = 0).
     pub cos_theta_t: Option<f64>,
@@ -353,8 +365,15 @@ pub struct Fresnel {
 /// T = 1 − R (energy conservation, Φᵢ = Φ_r + Φₜ). Under total internal reflection R = 1, T = 0.
 ///
 /// The transmittances are computed as T = 4ab/(a + b)² (a, b as in [`FresnelAmplitudes`]), which
-/// is (n₂ cos θₜ)/(n₁ cos θᵢ) t² without its 0/0 at grazing incidence. The result is finite at
-/// normal incidence, at grazing incidence and at the critical angle, in both directions.
+/// is (n₂ cos θₜ)/(n₁ cos θᵢ) t² without its 0/0 at grazing incidence, and T = (T_s + T_p)/2,
+/// not 1 − R, so that a tiny T keeps its digits. cos θₜ is computed as
+/// √((1 − (n₁/n₂)²) + (n₁/n₂)² cos²θᵢ), with no 1 − cos²θᵢ to round away; n₁ = n₂ is no
+/// interface (R = 0 at every angle, grazing included). The result is finite at normal
+/// incidence, at grazing incidence and at the critical angle, in both directions.
+///
+/// The input is cos θᵢ, which cannot carry an angle below about 1.5 × 10⁻⁸ rad (its cosine
+/// rounds to 1): for such angles with an index ratio n₁/n₂ beyond 1/θᵢ, use
+/// [`fresnel_at_angle`], which agrees with [`snell`] there.
 ///
 /// Errors: an index ≤ 0, cos θᵢ outside [0, 1].
 ///
@@ -367,8 +386,15 @@ pub struct Fresnel {
 /// # Ok::<(), luz::Error>(())
 /// ```
 pub fn fresnel(n1: f64, n2: f64, cos_theta_i: f64) -> Result<Fresnel> {
-    Ok(match fresnel_amplitudes(n1, n2, cos_theta_i)? {
-        Refraction::TotalInternalReflection => Fresnel {
+    let (n1, n2) = (index("n1", n1)?, index("n2", n2)?);
+    let cos_i = cos_incidence(cos_theta_i)?;
+    Ok(fresnel_from(n1, n2, cos_i, cos_transmitted(n1, n2, cos_i)))
+}
+
+/// The reflectances and transmittances from cos θᵢ and the outcome for cos θₜ.
+fn fresnel_from(n1: f64, n2: f64, cos_i: f64, cos_t: Refraction<f64>) -> Fresnel {
+    let Refraction::Transmitted(cos_t) = cos_t else {
+        return Fresnel {
             reflectance_s: 1.0,
             reflectance_p: 1.0,
             reflectance: 1.0,
@@ -376,29 +402,61 @@ pub fn fresnel(n1: f64, n2: f64, cos_theta_i: f64) -> Result<Fresnel> {
             transmittance_p: 0.0,
             transmittance: 0.0,
             cos_theta_t: None,
-        },
-        Refraction::Transmitted(amp) => {
-            let cos_i = cos_theta_i;
-            let cos_t = amp.cos_theta_t;
-            let transmittance = |a: f64, b: f64| {
-                let s = a + b;
-                4.0 * a * b / (s * s)
-            };
-            let t_s = transmittance(n1 * cos_i, n2 * cos_t);
-            let t_p = transmittance(n2 * cos_i, n1 * cos_t);
-            let (r_s, r_p) = (amp.r_s * amp.r_s, amp.r_p * amp.r_p);
-            let reflectance = 0.5 * (r_s + r_p);
-            Fresnel {
-                reflectance_s: r_s,
-                reflectance_p: r_p,
-                reflectance,
-                transmittance_s: t_s,
-                transmittance_p: t_p,
-                transmittance: 1.0 - reflectance,
-                cos_theta_t: Some(cos_t),
-            }
+        };
+    };
+    // r = (a − b)/(a + b) and T = 4ab/(a + b)² for both polarisations; a + b = 0 only at
+    // grazing incidence with cos θₜ = 0 too, which needs n₁ = n₂: no interface.
+    let pol = |a: f64, b: f64| {
+        let s = a + b;
+        if s == 0.0 {
+            (0.0, 1.0)
+        } else {
+            let r = (a - b) / s;
+            // 4ab/(a + b)² as 4 (a/s)(b/s): no underflow for tiny a and b.
+            (r * r, 4.0 * (a / s) * (b / s))
         }
-    })
+    };
+    let (r_s, t_s) = pol(n1 * cos_i, n2 * cos_t);
+    let (r_p, t_p) = pol(n2 * cos_i, n1 * cos_t);
+    Fresnel {
+        reflectance_s: r_s,
+        reflectance_p: r_p,
+        reflectance: 0.5 * (r_s + r_p),
+        transmittance_s: t_s,
+        transmittance_p: t_p,
+        // Not 1 − R, which loses every digit where T is tiny (grazing incidence).
+        transmittance: 0.5 * (t_s + t_p),
+        cos_theta_t: Some(cos_t),
+    }
+}
+
+/// [`fresnel`] at the angle of incidence θᵢ (radians, in [0, π/2]) instead of its cosine:
+/// cos²θₜ = 1 − (n₁/n₂)² sin²θᵢ from sin θᵢ itself, so that an angle too small for its cosine
+/// (θᵢ < 1.5 × 10⁻⁸ rad) keeps its sine, and total internal reflection is decided as
+/// [`snell`] decides it. Errors: an index ≤ 0, θᵢ outside [0, π/2].
+///
+/// ```
+/// use luz::optics::{fresnel, fresnel_at_angle, snell};
+/// // Glass to air at 30°: the same as fresnel(cos 30°).
+/// let (a, b) = (fresnel_at_angle(1.5, 1.0, 0.5236)?, fresnel(1.5, 1.0, 0.5236f64.cos())?);
+/// assert!((a.reflectance - b.reflectance).abs() < 1e-13);
+/// // 10⁻⁹ rad from a medium 2·10⁹ times denser: Snell says total internal reflection; so does
+/// // this, while cos 10⁻⁹ = 1 exactly makes it normal incidence for `fresnel`.
+/// assert!(snell(1e-9, 2e9, 1.0)?.is_total_internal_reflection());
+/// assert_eq!(fresnel_at_angle(2e9, 1.0, 1e-9)?.cos_theta_t, None);
+/// # Ok::<(), luz::Error>(())
+/// ```
+pub fn fresnel_at_angle(n1: f64, n2: f64, theta_i: f64) -> Result<Fresnel> {
+    let theta = incidence_angle(theta_i)?;
+    let (n1, n2) = (index("n1", n1)?, index("n2", n2)?);
+    let (sin_i, cos_i) = theta.sin_cos();
+    let cos_t = if n1 == n2 {
+        Refraction::Transmitted(cos_i)
+    } else {
+        let rs = n1 / n2 * sin_i;
+        cos_from_cos2(rs.mul_add(-rs, 1.0))
+    };
+    Ok(fresnel_from(n1, n2, cos_i, cos_t))
 }
 
 /// The unpolarised Fresnel reflectance R = (r_s² + r_p²)/2 alone (1 under total internal

@@ -299,3 +299,45 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn same_index_is_no_interface_at_every_angle_grazing_included() {
+    // n₁ = n₂: no reflection at all. Before, cos θₜ = √(1 − (1 − cos²θᵢ)) lost a small cos θᵢ:
+    // R came out 1 at θᵢ = 90° − 10⁻⁹ rad and NaN at exactly 90°.
+    for c in [0.0, 1e-300, 1e-12, 1e-9, 0.3, 1.0] {
+        let f = luz::optics::fresnel(1.5, 1.5, c).unwrap();
+        assert_eq!(f.reflectance, 0.0, "cos θᵢ = {c}");
+        assert_eq!(f.transmittance, 1.0, "cos θᵢ = {c}");
+        assert_eq!(f.cos_theta_t, Some(c));
+    }
+    let f = luz::optics::fresnel_at_angle(1.5, 1.5, std::f64::consts::FRAC_PI_2).unwrap();
+    assert_eq!((f.reflectance, f.transmittance), (0.0, 1.0));
+}
+
+#[test]
+fn a_tiny_transmittance_keeps_its_digits() {
+    // Air into glass at cos θᵢ = 10⁻¹²: T = (T_s + T_p)/2 = 5.8137767414800532107e-12 (mpmath,
+    // 50 digits, from the 4ab/(a + b)² forms). 1 − R gave 5.81401…e-12, 4 × 10⁻⁵ off.
+    let t = luz::optics::fresnel(1.0, 1.5, 1e-12).unwrap().transmittance;
+    let reference = 5.813_776_741_480_053e-12;
+    assert!(((t - reference) / reference).abs() < 1e-12, "{t:e}");
+}
+
+#[test]
+fn fresnel_at_an_angle_agrees_with_snell_where_the_cosine_rounds_to_one() {
+    // Below 1.5e-8 rad, cos θ = 1 in f64: `fresnel` sees normal incidence. `fresnel_at_angle`
+    // keeps sin θ and decides total internal reflection as `snell` does.
+    for theta in [1e-12, 1e-10, 1e-9, 1e-8] {
+        for ratio in [1e4, 1e8, 1e10, 1e12] {
+            let tir = luz::optics::snell(theta, ratio, 1.0)
+                .unwrap()
+                .is_total_internal_reflection();
+            let f = luz::optics::fresnel_at_angle(ratio, 1.0, theta).unwrap();
+            assert_eq!(
+                f.cos_theta_t.is_none(),
+                tir,
+                "θ = {theta:e}, n₁/n₂ = {ratio:e}"
+            );
+        }
+    }
+}

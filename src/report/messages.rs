@@ -148,6 +148,10 @@ pub(crate) const PHRASES: &[(&str, &str)] = &[
     ("a coefficient in [0, 1]", "um coeficiente em [0, 1]"),
     ("[0, 1]", "[0, 1]"),
     (
+        "a cosine in [0, 1] (an angle of incidence in [0, π/2])",
+        "um cosseno em [0, 1] (um ângulo de incidência em [0, π/2])",
+    ),
+    (
         "an angle of incidence in [0, π/2] rad",
         "um ângulo de incidência em [0, π/2] rad",
     ),

@@ -11,6 +11,11 @@
 //! No timing is ever asserted in a test: speed depends on the machine. The tests check that the
 //! study runs and that its accuracy verdicts are the ones the stability tests establish.
 
+pub mod chart;
+pub mod dd;
+pub mod sphere;
+pub mod table;
+
 use crate::intersect::Ray;
 use crate::intersect::quadric::Quadric;
 use crate::intersect::sphere::{Roots, chapter_roots, naive_roots, robust_roots};
@@ -377,7 +382,7 @@ fn sphere_cases<T: Float + Into<f64>>(
 
 /// Deterministic rays from (0, 0, −5) at targets in the disc of radius 1.5 at z = 0: about
 /// 44 % hit the unit sphere at the origin.
-fn sphere_workload(n: usize) -> (Vec<[f64; 3]>, Vec<[f32; 3]>) {
+pub(crate) fn sphere_workload(n: usize) -> (Vec<[f64; 3]>, Vec<[f32; 3]>) {
     let mut rng = SplitMix64(0x5EED);
     let o = DVec3::new(0.0, 0.0, -5.0);
     let d64: Vec<[f64; 3]> = (0..n)
