@@ -196,11 +196,42 @@ enum SolverArg {
     Progressive,
 }
 
+/// The options of one family's study.
+#[derive(clap::Args, Debug)]
+struct FamilyArgs {
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = cli::study::TableFormat::Text)]
+    format: cli::study::TableFormat,
+    /// Also draw the family's chart to this SVG file.
+    #[arg(long, value_name = "FILE.svg")]
+    chart: Option<std::path::PathBuf>,
+    /// Few timed repetitions (the accuracy columns are the same).
+    #[arg(long)]
+    quick: bool,
+}
+
 #[derive(Subcommand, Debug)]
 enum Study {
+    /// Fresnel: exact (from cos θ, from θ) against Schlick, over angles and index ratios.
+    Fresnel(FamilyArgs),
+    /// The local model: Phong's R per point against Blinn's constant H (Exercise 6.14).
+    Local(FamilyArgs),
+    /// Ray–sphere: chapter, textbook and robust roots in f32 and f64, from near to 10⁸ radii.
+    Sphere(FamilyArgs),
+    /// Ray–triangle: Möller–Trumbore against the watertight test, cracks and cost.
+    Triangle(FamilyArgs),
+    /// Every family: a CSV and an SVG chart each, into a folder.
+    All {
+        /// The folder to write (created if missing).
+        #[arg(long)]
+        out: std::path::PathBuf,
+        /// Few timed repetitions (the accuracy columns are the same).
+        #[arg(long)]
+        quick: bool,
+    },
     /// Form factors and the three solvers on a room at two subdivisions and two hemicube
     /// resolutions: median wall-clock seconds and iteration counts.
-    Radiosity {
+    RadiosityRoom {
         /// The room file.
         #[arg(default_value = "exercises/rooms/cornell-box.json")]
         room: std::path::PathBuf,
@@ -309,8 +340,23 @@ fn main() -> ExitCode {
                 },
         } => cli::study::intersect(batch as usize, reps as usize, format),
         Command::Study {
+            what: Study::Fresnel(a),
+        } => cli::study::family("fresnel", a.format, a.chart.as_deref(), a.quick),
+        Command::Study {
+            what: Study::Local(a),
+        } => cli::study::family("local", a.format, a.chart.as_deref(), a.quick),
+        Command::Study {
+            what: Study::Sphere(a),
+        } => cli::study::family("sphere", a.format, a.chart.as_deref(), a.quick),
+        Command::Study {
+            what: Study::Triangle(a),
+        } => cli::study::family("triangle", a.format, a.chart.as_deref(), a.quick),
+        Command::Study {
+            what: Study::All { out, quick },
+        } => cli::study::all(&out, quick),
+        Command::Study {
             what:
-                Study::Radiosity {
+                Study::RadiosityRoom {
                     room,
                     subdivisions,
                     resolutions,

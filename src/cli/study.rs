@@ -1,6 +1,7 @@
 //! `luz study intersect`: speed against accuracy of the intersection methods.
 
-use super::{Failure, Format};
+use super::{Failure, Format, write_atomically};
+use luz::study::table::Table;
 use luz::study::{CASES, IntersectStudy, Verdict, study_intersect};
 use std::fmt::Write;
 
@@ -133,4 +134,86 @@ pub fn radiosity(
         );
     }
     Ok(out)
+}
+
+/// The formats of a family's table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum TableFormat {
+    /// Aligned columns and the findings.
+    Text,
+    /// The table as JSON (columns, rows, charts, findings).
+    Json,
+    /// Comma-separated values, a header of column names.
+    Csv,
+}
+
+fn run_family(name: &str, quick: bool) -> Result<Table, Failure> {
+    let f = luz::study::family(name).ok_or_else(|| {
+        Failure::new(
+            format!("no study family {name:?}"),
+            format!("não há a família {name:?}"),
+        )
+    })?;
+    Ok((f.run)(luz::study::repetitions(quick)))
+}
+
+fn chart(table: &Table) -> Result<String, Failure> {
+    luz::study::chart::svg(table).map_err(|e| {
+        Failure::new(
+            format!("cannot draw the chart: {e}"),
+            format!("não foi possível desenhar o gráfico: {e}"),
+        )
+    })
+}
+
+/// `luz study FAMILY`: the family's table, and its chart with `--chart`.
+pub fn family(
+    name: &str,
+    format: TableFormat,
+    chart_path: Option<&std::path::Path>,
+    quick: bool,
+) -> Result<String, Failure> {
+    if let Some(p) = chart_path
+        && !p.extension().is_some_and(|e| e.eq_ignore_ascii_case("svg"))
+    {
+        return Err(Failure::new(
+            format!("--chart {}: the chart is an SVG file (.svg)", p.display()),
+            format!("--chart {}: o gráfico é um arquivo SVG (.svg)", p.display()),
+        ));
+    }
+    let table = run_family(name, quick)?;
+    if let Some(p) = chart_path {
+        write_atomically(p, chart(&table)?.as_bytes())?;
+    }
+    Ok(match format {
+        TableFormat::Text => table.to_text(),
+        TableFormat::Json => serde_json::to_string_pretty(&table)? + "\n",
+        TableFormat::Csv => table.to_csv(false),
+    })
+}
+
+/// `luz study all --out DIR`: FAMILY.csv and FAMILY.svg for every family.
+pub fn all(out: &std::path::Path, quick: bool) -> Result<String, Failure> {
+    std::fs::create_dir_all(out).map_err(|e| {
+        let why = luz::report::messages::io_problem(&e);
+        Failure::by(|l| {
+            format!(
+                "{} {}: {}",
+                l.pick("cannot create", "não foi possível criar"),
+                out.display(),
+                why.get(l)
+            )
+        })
+    })?;
+    let mut summary = String::new();
+    for f in luz::study::FAMILIES {
+        let table = (f.run)(luz::study::repetitions(quick));
+        write_atomically(&out.join(format!("{}.csv", f.name)), table.to_csv(false).as_bytes())?;
+        write_atomically(&out.join(format!("{}.svg", f.name)), chart(&table)?.as_bytes())?;
+        summary += &format!("{:<10} {}\n", f.name, f.what);
+        for finding in &table.findings {
+            summary += &format!("           - {finding}\n");
+        }
+    }
+    Ok(summary)
 }

@@ -73,11 +73,19 @@ fn series(table: &Table, chart: &Chart) -> Vec<(String, Vec<(f64, f64)>)> {
         let p = (fix(*x, chart.log_x), fix(*y, chart.log_y));
         let name = table.series_name(row, chart.series);
         match out.iter_mut().find(|(n, _)| *n == name) {
+            Some((_, pts)) if chart.worst_per_series => pts[0].1 = pts[0].1.max(p.1),
             Some((_, pts)) => pts.push(p),
             None => out.push((name, vec![p])),
         }
     }
     out
+}
+
+/// A linear-axis tick label: the number with up to three decimals, trimmed.
+fn linear_label(v: f64) -> String {
+    let s = format!("{v:.3}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" { "0".into() } else { s.to_string() }
 }
 
 /// The points of `all` that no other point beats on both coordinates (lower is better), by x.
@@ -155,8 +163,8 @@ fn draw<DB: DrawingBackend>(
             c.configure_mesh()
                 .x_desc(chart.x)
                 .y_desc(chart.y)
-                .x_label_formatter(&|v| tick_label(*v))
-                .y_label_formatter(&|v| tick_label(*v))
+                .x_label_formatter(&|v| if chart.log_x { tick_label(*v) } else { linear_label(*v) })
+                .y_label_formatter(&|v| if chart.log_y { tick_label(*v) } else { linear_label(*v) })
                 .light_line_style(WHITE.mix(0.0))
                 .draw()
                 .map_err(e)?;
@@ -223,7 +231,7 @@ fn draw<DB: DrawingBackend>(
 /// t.push(vec!["a".into(), 10.0.into(), 1e-6.into()]);
 /// t.push(vec!["b".into(), 20.0.into(), 1e-12.into()]);
 /// t.charts.push(Chart { title: "error against cost", x: "ns", y: "error", series: &["method"],
-///     log_x: true, log_y: true, pareto: true, floors: vec![] });
+///     log_x: true, log_y: true, pareto: true, floors: vec![], worst_per_series: true });
 /// let svg = luz::study::chart::svg(&t).unwrap();
 /// assert!(svg.starts_with("<svg") && svg.contains("10⁻⁶"));
 /// ```

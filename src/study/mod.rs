@@ -13,10 +13,60 @@
 
 pub mod chart;
 pub mod dd;
+pub mod fresnel;
+pub mod local;
 pub mod sphere;
 pub mod table;
+pub mod triangle;
 
 use crate::intersect::Ray;
+
+/// A family of methods the study measures.
+pub struct Family {
+    /// Its name on the command line (`sphere`).
+    pub name: &'static str,
+    /// What it compares.
+    pub what: &'static str,
+    /// Runs it with this many timed repetitions.
+    pub run: fn(usize) -> table::Table,
+}
+
+/// The families, in the chapter's order.
+pub const FAMILIES: &[Family] = &[
+    Family {
+        name: "fresnel",
+        what: "exact Fresnel (from cos θ, from θ) against Schlick",
+        run: fresnel::study,
+    },
+    Family {
+        name: "local",
+        what: "Phong's R per point against Blinn's constant H (Exercise 6.14)",
+        run: local::study,
+    },
+    Family {
+        name: "sphere",
+        what: "chapter, textbook and robust ray–sphere roots in f32 and f64",
+        run: sphere::study,
+    },
+    Family {
+        name: "triangle",
+        what: "Möller–Trumbore against the watertight test",
+        run: triangle::study,
+    },
+];
+
+/// Timed repetitions: few for a quick look (`--quick`, CI), more for the book's figures. The
+/// accuracy columns do not depend on it.
+#[must_use]
+pub fn repetitions(quick: bool) -> usize {
+    if quick { 5 } else { 41 }
+}
+
+/// The family called `name`.
+#[must_use]
+pub fn family(name: &str) -> Option<&'static Family> {
+    FAMILIES.iter().find(|f| f.name == name)
+}
 use crate::intersect::quadric::Quadric;
 use crate::intersect::sphere::{Roots, chapter_roots, naive_roots, robust_roots};
 use crate::intersect::triangle::{TriangleHit, moller_trumbore, watertight};

@@ -1,12 +1,15 @@
 //! The sphere family: the chapter's, the textbook and the robust method, each in f32 and f64.
 //!
-//! - Accuracy against the distance: a unit sphere at distance D (D/r from 2 to 10⁸), 64 rays
-//!   from the origin aimed at points of its disc within 0.95 r of the centre; the error is the
+//! - Accuracy against the distance: a unit sphere at distance D (D/r from 2 to 10⁸) in the
+//!   direction (0.48, 0.6, 0.64) — off every axis, so that every component of a ray's direction
+//!   carries the same relative rounding — and 64 rays from the origin aimed at points of its
+//!   disc within 0.95 r of the centre; the error is the
 //!   largest |t − t_ref| / r, with t_ref the near root in double-double ([`super::dd`]) from the
 //!   very inputs the method gets (rounded to f32 for the f32 methods). The floors drawn are
 //!   the rounding of the distance itself, 2⁻²⁴ D/r and 2⁻⁵³ D/r.
 //! - Near tangency: 600 rays aimed at |b/r − 1| from 10⁻⁴ to 10⁻¹ (either side of the rim);
-//!   the rate is the fraction whose hit-or-miss differs from the double-double reference's.
+//!   the rate is the fraction whose hit-or-miss differs from the double-double reference's, for
+//!   the method's own (rounded) inputs and for the f64 ray the caller meant.
 //! - Cost: median ns per test on rays of which 44 % hit, the t-only test (the roots) apart from
 //!   the full hit record (point and normal, f64 only).
 
@@ -36,23 +39,36 @@ fn near<T: num_traits::Float + Into<f64>>(r: Option<Roots<T>>, chapter: bool) ->
     }
 }
 
-/// Rays from the origin towards the unit sphere at (0, 0, dist), aimed at offsets `b` (in
-/// radii) in the disc: unit directions in f64.
+/// The direction of the sphere's centre from the origin: off every axis, so that no component
+/// of a ray's direction is small (and exact to more digits than the others).
+const TOWARDS: DVec3 = DVec3::new(0.48, 0.6, 0.64);
+
+/// The centre of the unit sphere at distance `dist`.
+fn centre(dist: f64) -> [f64; 3] {
+    (TOWARDS * dist).to_array()
+}
+
+/// Rays from the origin towards the unit sphere at distance `dist`, aimed at offsets `b` (in
+/// radii) in its disc: unit directions in f64.
 fn aimed(dist: f64, offsets: &[f64], rng: &mut SplitMix64) -> Vec<[f64; 3]> {
+    let e1 = TOWARDS.any_orthonormal_vector();
+    let e2 = TOWARDS.cross(e1);
+    let c = DVec3::from(centre(dist));
     offsets
         .iter()
         .map(|b| {
             let phi = std::f64::consts::TAU * rng.next_unit();
-            DVec3::new(b * phi.cos(), b * phi.sin(), dist)
+            (c + b * (phi.cos() * e1 + phi.sin() * e2))
                 .normalize()
                 .to_array()
         })
         .collect()
 }
 
-/// (largest error / r, misclassified near the rim, of) for one method in f64.
-fn measure64(method: Method<f64>, chapter: bool, dist: f64) -> (f64, usize, usize) {
-    let c = [0.0, 0.0, dist];
+/// (largest error / r, misclassified near the rim, against the f64 ray too, of) for one
+/// method in f64 (the two rim counts are the same).
+fn measure64(method: Method<f64>, chapter: bool, dist: f64) -> (f64, usize, usize, usize) {
+    let c = centre(dist);
     let mut rng = SplitMix64(0x5FE5 ^ dist.to_bits());
     let offsets: Vec<f64> = (0..64).map(|_| 0.95 * rng.next_unit()).collect();
     let mut worst: f64 = 0.0;
@@ -61,12 +77,14 @@ fn measure64(method: Method<f64>, chapter: bool, dist: f64) -> (f64, usize, usiz
         worst = worst.max(error(near(method([0.0; 3], d, c, 1.0), chapter), reference));
     }
     let (wrong, of) = rim64(method, dist, &mut rng);
-    (worst, wrong, of)
+    (worst, wrong, wrong, of)
 }
 
-/// The same in f32: the inputs rounded to f32, the reference computed from the rounded inputs.
-fn measure32(method: Method<f32>, chapter: bool, dist: f64) -> (f64, usize, usize) {
-    let c32 = [0.0f32, 0.0, dist as f32];
+/// The same in f32: the inputs rounded to f32, the reference computed from the rounded inputs;
+/// the second rim count compares with the f64 ray the caller meant (what the rounding of the
+/// ray itself costs).
+fn measure32(method: Method<f32>, chapter: bool, dist: f64) -> (f64, usize, usize, usize) {
+    let c32 = centre(dist).map(|x| x as f32);
     let c = c32.map(f64::from);
     let mut rng = SplitMix64(0x5FE5 ^ dist.to_bits());
     let offsets: Vec<f64> = (0..64).map(|_| 0.95 * rng.next_unit()).collect();
@@ -80,13 +98,16 @@ fn measure32(method: Method<f32>, chapter: bool, dist: f64) -> (f64, usize, usiz
         ));
     }
     let offsets = rim_offsets(&mut rng);
-    let mut wrong = 0;
+    let (mut wrong, mut wrong_meant) = (0, 0);
     for d in aimed(dist, &offsets, &mut rng) {
         let d32 = d.map(|x| x as f32);
-        let reference = dd::sphere_roots([0.0; 3], d32.map(f64::from), c, 1.0).is_some();
-        wrong += (method([0.0; 3], d32, c32, 1.0).is_some() != reference) as usize;
+        let found = method([0.0; 3], d32, c32, 1.0).is_some();
+        let own = dd::sphere_roots([0.0; 3], d32.map(f64::from), c, 1.0).is_some();
+        let meant = dd::sphere_roots([0.0; 3], d, centre(dist), 1.0).is_some();
+        wrong += (found != own) as usize;
+        wrong_meant += (found != meant) as usize;
     }
-    (worst, wrong, offsets.len())
+    (worst, wrong, wrong_meant, offsets.len())
 }
 
 fn rim_offsets(rng: &mut SplitMix64) -> Vec<f64> {
@@ -99,7 +120,7 @@ fn rim_offsets(rng: &mut SplitMix64) -> Vec<f64> {
 }
 
 fn rim64(method: Method<f64>, dist: f64, rng: &mut SplitMix64) -> (usize, usize) {
-    let c = [0.0, 0.0, dist];
+    let c = centre(dist);
     let offsets = rim_offsets(rng);
     let wrong = aimed(dist, &offsets, rng)
         .iter()
@@ -139,6 +160,7 @@ pub fn study(reps: usize) -> Table {
             accuracy("distance_ratio"),
             accuracy("max_error_over_r"),
             accuracy("rim_misclassified_rate"),
+            accuracy("rim_misclassified_vs_f64_ray"),
             timing("ns_t_only"),
             timing("ns_hit_record"),
         ],
@@ -157,7 +179,7 @@ pub fn study(reps: usize) -> Table {
     for (k, ((name, m32, ch32), (_, m64, ch64))) in methods32.iter().zip(&methods64).enumerate() {
         for precision in ["f32", "f64"] {
             for &ratio in &RATIOS {
-                let (worst, wrong, of) = if precision == "f32" {
+                let (worst, wrong, wrong_meant, of) = if precision == "f32" {
                     measure32(*m32, *ch32, ratio)
                 } else {
                     measure64(*m64, *ch64, ratio)
@@ -173,16 +195,29 @@ pub fn study(reps: usize) -> Table {
                     ratio.into(),
                     worst.into(),
                     (wrong as f64 / of as f64).into(),
+                    (wrong_meant as f64 / of as f64).into(),
                     t_only.into(),
                     record.into(),
                 ]);
             }
         }
     }
-    let floors = vec![
-        ("2⁻²⁴ D/r at 10³".to_string(), 1e3 * 2f64.powi(-24)),
-        ("2⁻⁵³ D/r at 10⁸".to_string(), 1e8 * 2f64.powi(-53)),
-    ];
+    // The rounding floors: the distance itself carries 2⁻²⁴ D (f32) or 2⁻⁵³ D (f64).
+    for (precision, eps) in [("f32", 2f64.powi(-24)), ("f64", 2f64.powi(-53))] {
+        for &ratio in &RATIOS {
+            t.push(vec![
+                "floor".into(),
+                precision.into(),
+                ratio.into(),
+                (eps * ratio).into(),
+                f64::NAN.into(),
+                f64::NAN.into(),
+                f64::NAN.into(),
+                f64::NAN.into(),
+            ]);
+        }
+    }
+    let floors = vec![];
     t.charts.push(Chart {
         title: "error of t against distance / radius",
         x: "distance_ratio",
@@ -192,16 +227,29 @@ pub fn study(reps: usize) -> Table {
         log_y: true,
         pareto: false,
         floors,
+        worst_per_series: false,
     });
     t.charts.push(Chart {
-        title: "misclassified near the rim",
+        title: "hit or miss wrong near the rim (against the f64 ray)",
         x: "distance_ratio",
-        y: "rim_misclassified_rate",
+        y: "rim_misclassified_vs_f64_ray",
         series: &["method", "precision"],
         log_x: true,
         log_y: false,
         pareto: false,
         floors: vec![],
+        worst_per_series: false,
+    });
+    t.charts.push(Chart {
+        title: "worst error over the sweep against cost",
+        x: "ns_t_only",
+        y: "max_error_over_r",
+        series: &["method", "precision"],
+        log_x: false,
+        log_y: true,
+        pareto: true,
+        floors: vec![],
+        worst_per_series: true,
     });
     t.findings = findings(&t);
     t
@@ -256,13 +304,16 @@ fn timings(reps: usize) -> Vec<f64> {
 
 fn findings(t: &Table) -> Vec<String> {
     let err = t.numbers("max_error_over_r");
-    let rim = t.numbers("rim_misclassified_rate");
+    let rim = t.numbers("rim_misclassified_vs_f64_ray");
     let ratio = t.numbers("distance_ratio");
     let ns = t.numbers("ns_t_only");
     let mut out = Vec::new();
     let mut best: Option<(String, f64, f64)> = None;
     for (k, row) in t.rows.iter().enumerate().step_by(RATIOS.len()) {
         let name = t.series_name(row, &["method", "precision"]);
+        if name.starts_with("floor") {
+            continue;
+        }
         let range = k..k + RATIOS.len();
         let holds: Vec<f64> = range
             .clone()

@@ -79,6 +79,9 @@ pub struct Chart {
     pub pareto: bool,
     /// Horizontal reference lines, labelled (the f32 and f64 rounding floors).
     pub floors: Vec<(String, f64)>,
+    /// Draw each series as one point: its largest y at its first x (a method's worst error
+    /// against its cost).
+    pub worst_per_series: bool,
 }
 
 /// A family's study.

@@ -1,0 +1,170 @@
+//! The triangle family: Möller–Trumbore against the watertight test (Woop, Benthin and Wald
+//! 2013). A 7-triangle fan is moved ever farther from the origin (offset 1 to 10⁶) and shot
+//! with rays at its shared edges and its shared vertex; a crack is a ray that meets no
+//! triangle of the fan. Cost: median ns per test, the test alone and with the hit record.
+
+use super::interleaved_ns_per_call;
+use super::table::{Chart, Table, accuracy, label, timing};
+use crate::intersect::triangle::{TriangleHit, moller_trumbore, watertight};
+use crate::intersect::{Hit, Ray};
+use glam::DVec3;
+use std::hint::black_box;
+
+/// The offsets of the fan from the origin.
+pub const OFFSETS: [f64; 5] = [0.0, 1e2, 1e4, 1e5, 1e6];
+
+type Test = fn(&Ray, DVec3, DVec3, DVec3, f64) -> Option<TriangleHit>;
+
+fn fan(offset: f64) -> (DVec3, Vec<DVec3>) {
+    let shift = DVec3::splat(offset);
+    let c = DVec3::new(0.123_456_7, 0.765_432_1, 0.314_159_2) + shift;
+    let rim = (0..7)
+        .map(|i| {
+            let a = i as f64 * std::f64::consts::TAU / 7.0 + 0.1;
+            c + DVec3::new(a.cos() * 1.7, a.sin() * 1.3, 0.3 * a.cos() + 0.2 * a.sin())
+        })
+        .collect();
+    (c, rim)
+}
+
+/// (edge cracks, rays; vertex cracks, rays) for one test at one offset.
+fn cracks(test: Test, offset: f64) -> (usize, usize, usize, usize) {
+    let (c, rim) = fan(offset);
+    let hits = |r: &Ray| {
+        (0..rim.len())
+            .filter(|&i| test(r, c, rim[i], rim[(i + 1) % rim.len()], 0.0).is_some())
+            .count()
+    };
+    let eye = c + DVec3::new(0.3, -0.2, 5.0);
+    let (mut edge, mut edge_n) = (0, 0);
+    for e in &rim {
+        for k in 1..400 {
+            let target = c + (k as f64 / 400.0) * (*e - c);
+            if let Ok(r) = Ray::new(eye, target - eye) {
+                edge += (hits(&r) == 0) as usize;
+                edge_n += 1;
+            }
+        }
+    }
+    let (mut vertex, mut vertex_n) = (0, 0);
+    for k in 0..1000 {
+        let a = k as f64 * 0.002;
+        let o = c + DVec3::new(a.cos() * 3.0, a.sin() * 3.0, 4.0 + a);
+        if let Ok(r) = Ray::new(o, c - o) {
+            vertex += (hits(&r) == 0) as usize;
+            vertex_n += 1;
+        }
+    }
+    (edge, edge_n, vertex, vertex_n)
+}
+
+/// Runs the study.
+///
+/// ```
+/// let t = luz::study::triangle::study(3);
+/// assert_eq!(t.rows.len(), 2 * luz::study::triangle::OFFSETS.len());
+/// ```
+#[must_use]
+pub fn study(reps: usize) -> Table {
+    let mut t = Table::new(
+        "triangle",
+        "ray–triangle: rays through the cracks of a shared edge or vertex, and cost",
+        vec![
+            label("method"),
+            accuracy("offset"),
+            accuracy("edge_crack_rate"),
+            accuracy("vertex_crack_rate"),
+            timing("ns_test"),
+            timing("ns_hit_record"),
+        ],
+    );
+    // Timing: rays from (0, 0, −5) at one large triangle, about half of them hitting.
+    let (d64, _) = super::sphere_workload(4096);
+    let rays: Vec<Ray> = d64
+        .iter()
+        .map(|d| Ray::new(DVec3::new(0.0, 0.0, -5.0), DVec3::from(*d)).expect("unit"))
+        .collect();
+    let (a, b, c) = (
+        DVec3::new(-1.5, -1.0, 0.0),
+        DVec3::new(1.5, -1.0, 0.0),
+        DVec3::new(0.0, 1.6, 0.0),
+    );
+    let n = (b - a).cross(c - a);
+    let rays = &rays;
+    let test = |f: Test| {
+        move || {
+            for r in rays {
+                black_box(f(black_box(r), a, b, c, 0.0));
+            }
+        }
+    };
+    let record = |f: Test| {
+        move || {
+            for r in rays {
+                if let Some(h) = f(black_box(r), a, b, c, 0.0) {
+                    black_box(Hit::new(r, h.t, n).ok());
+                }
+            }
+        }
+    };
+    let (mut mt, mut wt) = (test(moller_trumbore), test(watertight));
+    let (mut mtr, mut wtr) = (record(moller_trumbore), record(watertight));
+    let ns = interleaved_ns_per_call(rays.len(), reps, &mut [&mut mt, &mut wt, &mut mtr, &mut wtr]);
+    for (k, (name, f)) in [("moller_trumbore", moller_trumbore as Test), ("watertight", watertight)]
+        .iter()
+        .enumerate()
+    {
+        for &offset in &OFFSETS {
+            let (e, en, v, vn) = cracks(*f, offset);
+            t.push(vec![
+                (*name).into(),
+                offset.max(1.0).into(),
+                (e as f64 / en as f64).into(),
+                (v as f64 / vn as f64).into(),
+                ns[k].into(),
+                ns[k + 2].into(),
+            ]);
+        }
+    }
+    t.charts.push(Chart {
+        title: "cracks at the shared edges against the fan's distance",
+        x: "offset",
+        y: "edge_crack_rate",
+        series: &["method"],
+        log_x: true,
+        log_y: false,
+        pareto: false,
+        floors: vec![],
+        worst_per_series: false,
+    });
+    t.charts.push(Chart {
+        title: "cracks at the shared vertex against cost",
+        x: "ns_test",
+        y: "vertex_crack_rate",
+        series: &["method"],
+        log_x: false,
+        log_y: false,
+        pareto: true,
+        floors: vec![],
+        worst_per_series: true,
+    });
+    let edge = t.numbers("edge_crack_rate");
+    let vertex = t.numbers("vertex_crack_rate");
+    let m = OFFSETS.len();
+    let worst = |k: usize| (k * m..(k + 1) * m).map(|i| edge[i].max(vertex[i])).fold(0.0, f64::max);
+    t.findings = vec![
+        format!(
+            "Möller–Trumbore: {:.2} ns per test, up to {:.1} % of the rays through shared edges or vertices slip through",
+            ns[0],
+            100.0 * worst(0)
+        ),
+        format!(
+            "watertight: {:.2} ns per test ({:.2}× Möller–Trumbore), {:.1} % cracks at every offset",
+            ns[1],
+            ns[1] / ns[0],
+            100.0 * worst(1)
+        ),
+        "a crack is a false miss of the whole mesh, not an error in t: the criterion 10⁻⁶ does not apply; the watertight test is the one with none".into(),
+    ];
+    t
+}
