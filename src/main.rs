@@ -220,6 +220,8 @@ enum Study {
     Sphere(FamilyArgs),
     /// Ray–triangle: Möller–Trumbore against the watertight test, cracks and cost.
     Triangle(FamilyArgs),
+    /// Ray–quadric: textbook and stable roots, world and local frame, near a cylinder's axis.
+    Quadric(FamilyArgs),
     /// Every family: a CSV and an SVG chart each, into a folder.
     All {
         /// The folder to write (created if missing).
@@ -351,6 +353,9 @@ fn main() -> ExitCode {
         Command::Study {
             what: Study::Triangle(a),
         } => cli::study::family("triangle", a.format, a.chart.as_deref(), a.quick),
+        Command::Study {
+            what: Study::Quadric(a),
+        } => cli::study::family("quadric", a.format, a.chart.as_deref(), a.quick),
         Command::Study {
             what: Study::All { out, quick },
         } => cli::study::all(&out, quick),

@@ -165,7 +165,7 @@ fn study_radiosity_runs_small() {
     let out = luz()
         .args([
             "study",
-            "radiosity",
+            "radiosity-room",
             &room("unit-cube.json"),
             "--subdivisions",
             "1,2",

@@ -374,3 +374,93 @@ impl Quadric {
             .find_map(|t| Hit::new(ray, t, self.gradient(ray.at(t))).ok())
     }
 }
+
+/// A quadric kept in its own frame, as pbrt keeps shapes in object space: a quadric `local`
+/// (typically canonical: a cylinder about z, a cone with its apex at the origin) and the
+/// affine map `to_world` that places it. The ray is taken into the local frame (t does not
+/// change under an affine map) and solved there.
+///
+/// Why: the world matrix M⁻ᵀQM⁻¹ of a rotated cylinder has rounding of about 10⁻¹⁶ in every
+/// entry, and for a ray at an angle ε from the axis a = DᵀQD is ε² itself, so from ε ≈ 10⁻⁸ on
+/// the world-frame coefficient is all rounding and t is lost (a relative error of 0.25 at
+/// ε = 10⁻⁸ was measured). In the local frame a = d_x² + d_y² from components of size ε, which
+/// keep their relative precision. See `luz study quadric`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FramedQuadric {
+    local: Quadric,
+    to_local: DMat4,
+    to_world: DMat4,
+}
+
+impl FramedQuadric {
+    /// `local` placed in the world by `to_world`. Errors: a singular or non-finite map.
+    ///
+    /// ```
+    /// use luz::intersect::{quadric::{FramedQuadric, Quadric}, Ray};
+    /// use glam::{DMat4, DVec3};
+    /// // A unit cylinder about the x axis: the z-cylinder turned by 90° about y.
+    /// let turn = DMat4::from_rotation_y(std::f64::consts::FRAC_PI_2);
+    /// let cyl = FramedQuadric::new(Quadric::cylinder(DVec3::ZERO, 1.0)?, turn)?;
+    /// let ray = Ray::new(DVec3::new(0.0, 0.0, -5.0), DVec3::Z)?;
+    /// let hit = cyl.intersect(&ray, 0.0, f64::INFINITY).unwrap();
+    /// assert!((hit.t - 4.0).abs() < 1e-12);
+    /// # Ok::<(), luz::Error>(())
+    /// ```
+    pub fn new(local: Quadric, to_world: DMat4) -> Result<Self> {
+        let det = to_world.determinant();
+        if !(det.is_finite() && det.abs() > 1e-300) {
+            return Err(Error::Degenerate {
+                what: "the transform is singular",
+            });
+        }
+        Ok(Self {
+            local,
+            to_local: to_world.inverse(),
+            to_world,
+        })
+    }
+
+    /// The ray in the local frame (the same t).
+    fn local_ray(&self, ray: &Ray) -> Option<Ray> {
+        Ray::new(
+            self.to_local.transform_point3(ray.origin),
+            self.to_local.transform_vector3(ray.direction),
+        )
+        .ok()
+    }
+
+    /// The roots along the ray, solved in the local frame (see [`Quadric::roots`]).
+    ///
+    /// ```
+    /// use luz::intersect::{quadric::{FramedQuadric, Quadric}, Ray};
+    /// use glam::{DMat4, DVec3};
+    /// let cyl = FramedQuadric::new(Quadric::cylinder(DVec3::ZERO, 1.0)?, DMat4::from_rotation_x(0.7))?;
+    /// let r = cyl.roots(&Ray::new(DVec3::ZERO, DVec3::X)?).unwrap();
+    /// assert_eq!(r.roots.len(), 2);
+    /// # Ok::<(), luz::Error>(())
+    /// ```
+    pub fn roots(&self, ray: &Ray) -> Option<QuadricRoots> {
+        Some(self.local.roots(&self.local_ray(ray)?))
+    }
+
+    /// The nearest hit with t in (t_min, t_max), its normal in the world frame (the inverse
+    /// transpose of the map applied to the local gradient), facing the ray.
+    pub fn intersect(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<Hit> {
+        let local_ray = self.local_ray(ray)?;
+        let (_, roots, count, _) = self.local.solve(&local_ray);
+        let normal_matrix = self.to_local.transpose();
+        roots[..count]
+            .iter()
+            .copied()
+            .filter(|&t| t > t_min && t < t_max)
+            .find_map(|t| {
+                let n = normal_matrix.transform_vector3(self.local.gradient(local_ray.at(t)));
+                Hit::new(ray, t, n).ok()
+            })
+    }
+
+    /// The quadric in the world frame, M⁻ᵀQM⁻¹ (what [`Quadric::transformed`] gives).
+    pub fn world(&self) -> Result<Quadric> {
+        self.local.transformed(self.to_world)
+    }
+}

@@ -15,6 +15,7 @@ pub mod chart;
 pub mod dd;
 pub mod fresnel;
 pub mod local;
+pub mod quadric;
 pub mod sphere;
 pub mod table;
 pub mod triangle;
@@ -47,6 +48,11 @@ pub const FAMILIES: &[Family] = &[
         name: "sphere",
         what: "chapter, textbook and robust ray–sphere roots in f32 and f64",
         run: sphere::study,
+    },
+    Family {
+        name: "quadric",
+        what: "textbook and stable roots, world and local frame, near a rotated cylinder's axis",
+        run: quadric::study,
     },
     Family {
         name: "triangle",

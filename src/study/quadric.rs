@@ -1,0 +1,209 @@
+//! The quadric family: the textbook roots (−b ± √(b² − ac))/a against the stable pair
+//! c/q, q/a, each solved in the world frame (the world matrix M⁻ᵀQM⁻¹) and in the quadric's own
+//! frame ([`FramedQuadric`], as pbrt keeps shapes in object space). The case: a unit cylinder
+//! turned 0.7 rad about x, and a ray from 0.5 off its axis at an angle ε from it (10⁻¹ to
+//! 10⁻¹²), which meets the wall at t = √0.75 / sin ε. The error is |t − t_ref| / t_ref with
+//! t_ref in double-double from the world ray and the cylinder's rotation.
+
+use super::dd::Dd;
+use super::interleaved_ns_per_call;
+use super::table::{Chart, Table, accuracy, label, timing};
+use crate::intersect::Ray;
+use crate::intersect::quadric::{FramedQuadric, Quadric};
+use crate::rng::SplitMix64;
+use glam::{DMat4, DVec3};
+use std::hint::black_box;
+
+/// The angles ε between the ray and the axis.
+pub const ANGLES: [f64; 12] = [
+    1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12,
+];
+
+const TURN: f64 = 0.7;
+
+/// The textbook root ahead from a, b, c of a t² + 2b t + c.
+fn naive_ahead([a, b, c]: [f64; 3]) -> Option<f64> {
+    let disc = b * b - a * c;
+    if a == 0.0 || disc < 0.0 {
+        return None;
+    }
+    let s = disc.sqrt();
+    [(-b - s) / a, (-b + s) / a]
+        .into_iter()
+        .filter(|t| *t > 0.0 && t.is_finite())
+        .reduce(f64::min)
+}
+
+/// The root ahead in double-double: the cylinder x_l² + y_l² = 1 with x_l = x,
+/// y_l = cos θ · y + sin θ · z (θ = 0.7, cos and sin as their f64 values).
+fn reference(o: DVec3, d: DVec3) -> Option<f64> {
+    let (c, s) = (Dd::from(TURN.cos()), Dd::from(TURN.sin()));
+    let (ox, dx) = (Dd::from(o.x), Dd::from(d.x));
+    let oy = c * Dd::from(o.y) + s * Dd::from(o.z);
+    let dy = c * Dd::from(d.y) + s * Dd::from(d.z);
+    let a = dx * dx + dy * dy;
+    let b = ox * dx + oy * dy;
+    let cc = ox * ox + oy * oy - Dd::from(1.0);
+    let disc = b * b - a * cc;
+    if disc.is_negative() {
+        return None;
+    }
+    let sq = disc.sqrt();
+    let q = if b.is_negative() { -(b - sq) } else { -(b + sq) };
+    [(cc / q).to_f64(), (q / a).to_f64()]
+        .into_iter()
+        .filter(|t| *t > 0.0)
+        .reduce(f64::min)
+}
+
+fn relative(found: Option<f64>, reference: Option<f64>) -> f64 {
+    match (found, reference) {
+        (Some(t), Some(r)) => ((t - r) / r).abs().min(1.0),
+        (None, None) => 0.0,
+        _ => 1.0,
+    }
+}
+
+/// Runs the study.
+///
+/// ```
+/// let t = luz::study::quadric::study(3);
+/// assert_eq!(t.rows.len(), 4 * luz::study::quadric::ANGLES.len());
+/// ```
+#[must_use]
+pub fn study(reps: usize) -> Table {
+    let mut t = Table::new(
+        "quadric",
+        "ray–quadric near a rotated cylinder's axis: textbook and stable roots, world and local frame",
+        vec![
+            label("method"),
+            label("frame"),
+            accuracy("angle_to_axis"),
+            accuracy("relative_error_t"),
+            timing("ns_per_test"),
+        ],
+    );
+    let local = Quadric::cylinder(DVec3::ZERO, 1.0).expect("unit cylinder");
+    let framed = FramedQuadric::new(local, DMat4::from_rotation_x(TURN)).expect("rotation");
+    let world = framed.world().expect("rotation");
+    let rotate = DMat4::from_rotation_x(TURN);
+    // Timing: 4096 rays from points inside the cylinder in random directions.
+    let mut rng = SplitMix64(0x0A0D);
+    let rays: Vec<Ray> = (0..4096)
+        .map(|_| {
+            let o = DVec3::new(rng.next_unit() - 0.5, rng.next_unit() - 0.5, 0.0);
+            let d = DVec3::new(
+                rng.next_unit() - 0.5,
+                rng.next_unit() - 0.5,
+                rng.next_unit() - 0.5,
+            );
+            Ray::new(rotate.transform_point3(o), rotate.transform_vector3(d)).expect("non-zero")
+        })
+        .collect();
+    let (rays, world_ref, framed_ref) = (&rays, &world, &framed);
+    let mut wn = || {
+        for r in rays {
+            black_box(naive_ahead(world_ref.roots(black_box(r)).coefficients));
+        }
+    };
+    let mut ws = || {
+        for r in rays {
+            black_box(world_ref.intersect(black_box(r), 0.0, f64::INFINITY, None));
+        }
+    };
+    let mut ln = || {
+        for r in rays {
+            black_box(framed_ref.roots(black_box(r)).map(|q| naive_ahead(q.coefficients)));
+        }
+    };
+    let mut ls = || {
+        for r in rays {
+            black_box(framed_ref.intersect(black_box(r), 0.0, f64::INFINITY));
+        }
+    };
+    let ns = interleaved_ns_per_call(rays.len(), reps, &mut [&mut wn, &mut ws, &mut ln, &mut ls]);
+    let methods = [
+        ("textbook", "world"),
+        ("stable", "world"),
+        ("textbook", "local"),
+        ("stable", "local"),
+    ];
+    for (k, (method, frame)) in methods.iter().enumerate() {
+        for &eps in &ANGLES {
+            let o_l = DVec3::new(0.5, 0.0, 0.0);
+            let d_l = DVec3::new(0.0, eps.sin(), eps.cos());
+            let ray = Ray::new(rotate.transform_point3(o_l), rotate.transform_vector3(d_l))
+                .expect("unit");
+            let found = match k {
+                0 => naive_ahead(world.roots(&ray).coefficients),
+                1 => world.intersect(&ray, 0.0, f64::INFINITY, None).map(|h| h.t),
+                2 => framed.roots(&ray).and_then(|q| naive_ahead(q.coefficients)),
+                _ => framed.intersect(&ray, 0.0, f64::INFINITY).map(|h| h.t),
+            };
+            t.push(vec![
+                (*method).into(),
+                (*frame).into(),
+                eps.into(),
+                relative(found, reference(ray.origin, ray.direction)).into(),
+                ns[k].into(),
+            ]);
+        }
+    }
+    t.charts.push(Chart {
+        title: "relative error of t against the ray's angle to the axis",
+        x: "angle_to_axis",
+        y: "relative_error_t",
+        series: &["method", "frame"],
+        log_x: true,
+        log_y: true,
+        pareto: false,
+        floors: vec![("10⁻⁶".into(), 1e-6)],
+        worst_per_series: false,
+    });
+    t.charts.push(Chart {
+        title: "worst error against cost",
+        x: "ns_per_test",
+        y: "relative_error_t",
+        series: &["method", "frame"],
+        log_x: false,
+        log_y: true,
+        pareto: true,
+        floors: vec![],
+        worst_per_series: true,
+    });
+    let err = t.numbers("relative_error_t");
+    let m = ANGLES.len();
+    let first_fail = |k: usize| {
+        (0..m)
+            .find(|&i| err[k * m + i] > 1e-6)
+            .map_or("never".to_string(), |i| format!("from ε = {:e}", ANGLES[i]))
+    };
+    t.findings = methods
+        .iter()
+        .enumerate()
+        .map(|(k, (method, frame))| {
+            format!(
+                "{method} roots, {frame} frame: {:.1} ns per test; error above 10⁻⁶ {}; at ε = 10⁻⁸ the error is {:.1e}",
+                ns[k],
+                first_fail(k),
+                err[k * m + 7]
+            )
+        })
+        .collect();
+    // How far down in ε each method keeps 10⁻⁶.
+    let reach = |k: usize| (0..m).take_while(|&i| err[k * m + i] <= 1e-6).count();
+    let best = (0..4).max_by(|a, b| reach(*a).cmp(&reach(*b)).then(ns[*b].total_cmp(&ns[*a])));
+    if let Some(k) = best {
+        t.findings.insert(
+            0,
+            format!(
+                "fastest meeting 10⁻⁶ down to the smallest angle: {} roots in the {} frame, {:.1} ns per test, down to ε = {:e}; below that the world ray's own rounding (10⁻¹⁶ in a unit direction) is a relative error of 10⁻¹⁶/ε in the angle, which no frame recovers",
+                methods[k].0,
+                methods[k].1,
+                ns[k],
+                ANGLES[reach(k).max(1) - 1]
+            ),
+        );
+    }
+    t
+}
