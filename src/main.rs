@@ -222,6 +222,8 @@ enum Study {
     Triangle(FamilyArgs),
     /// Ray–quadric: textbook and stable roots, world and local frame, near a cylinder's axis.
     Quadric(FamilyArgs),
+    /// Ray–implicit surface: root finders and sphere tracing by tolerance, and a thin shell.
+    Implicit(FamilyArgs),
     /// Every family: a CSV and an SVG chart each, into a folder.
     All {
         /// The folder to write (created if missing).
@@ -356,6 +358,9 @@ fn main() -> ExitCode {
         Command::Study {
             what: Study::Quadric(a),
         } => cli::study::family("quadric", a.format, a.chart.as_deref(), a.quick),
+        Command::Study {
+            what: Study::Implicit(a),
+        } => cli::study::family("implicit", a.format, a.chart.as_deref(), a.quick),
         Command::Study {
             what: Study::All { out, quick },
         } => cli::study::all(&out, quick),

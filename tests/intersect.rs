@@ -628,3 +628,27 @@ proptest! {
         prop_assert!((w.barycentric - DVec3::new(1.0 - u - v, u, v)).length() < 1e-12);
     }
 }
+
+#[test]
+fn a_rotated_cylinder_near_its_axis_keeps_t_in_its_own_frame() {
+    use luz::intersect::quadric::{FramedQuadric, Quadric};
+    // A unit cylinder turned 0.7 rad about x; a ray 0.5 off its axis at 1e-8 rad from it meets
+    // the wall at t = √0.75 / sin ε (closed form in the cylinder's frame).
+    let turn = glam::DMat4::from_rotation_x(0.7);
+    let framed = FramedQuadric::new(Quadric::cylinder(DVec3::ZERO, 1.0).unwrap(), turn).unwrap();
+    let world = framed.world().unwrap();
+    let eps: f64 = 1e-8;
+    let ray = Ray::new(
+        turn.transform_point3(DVec3::new(0.5, 0.0, 0.0)),
+        turn.transform_vector3(DVec3::new(0.0, eps.sin(), eps.cos())),
+    )
+    .unwrap();
+    let exact = 0.75f64.sqrt() / eps.sin();
+    let local = framed.intersect(&ray, 0.0, f64::INFINITY).unwrap().t;
+    // The world ray's rounding (1e-16 in a unit direction) is 1e-8 of the angle: that is the
+    // floor; the local frame reaches it.
+    assert!(((local - exact) / exact).abs() < 1e-7, "local frame: {local:e} vs {exact:e}");
+    // The world matrix's rounding swamps a = ε²: the world frame loses t.
+    let w = world.intersect(&ray, 0.0, f64::INFINITY, None).map_or(0.0, |h| h.t);
+    assert!(((w - exact) / exact).abs() > 1e-3, "world frame kept t: {w:e}");
+}

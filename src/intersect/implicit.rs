@@ -248,6 +248,58 @@ fn finish(
     }
 }
 
+/// The first root ahead by plain bisection inside the bracket that marching finds (see the
+/// module): one halving per iteration, so about log₂(h/tolerance) iterations, and never a step
+/// outside the bracket. The baseline the faster refinements are measured against. Errors: bad
+/// settings.
+///
+/// ```
+/// use luz::intersect::{implicit::{bisection, Bracketing}, Ray};
+/// use glam::DVec3;
+/// let unit_sphere = |p: DVec3| p.length_squared() - 1.0;
+/// let ray = Ray::new(DVec3::new(0.0, 0.0, -3.0), DVec3::Z)?;
+/// let out = bisection(&ray, unit_sphere, 0.0, &Bracketing::default())?;
+/// assert!((out.hit().unwrap().t - 2.0).abs() < 1e-11);
+/// # Ok::<(), luz::Error>(())
+/// ```
+pub fn bisection(
+    ray: &Ray,
+    f: impl Fn(DVec3) -> f64,
+    t_min: f64,
+    settings: &Bracketing,
+) -> Result<Outcome> {
+    settings.validate()?;
+    let g = |t: f64| f(ray.at(t));
+    let (mut lo, mut hi, mut g_lo, _) = match bracket(&g, t_min, settings) {
+        Ok(b) => b,
+        Err(outcome) => return Ok(outcome),
+    };
+    let mut iterations = 0;
+    while hi - lo > settings.tolerance {
+        if iterations == settings.max_iterations {
+            return Ok(Outcome::Undecided {
+                reason: Undecided::IterationCap,
+                t: 0.5 * (lo + hi),
+            });
+        }
+        let mid = 0.5 * (lo + hi);
+        let g_mid = g(mid);
+        if g_mid == 0.0 {
+            lo = mid;
+            hi = mid;
+            break;
+        }
+        if g_mid.signum() == g_lo.signum() {
+            lo = mid;
+            g_lo = g_mid;
+        } else {
+            hi = mid;
+        }
+        iterations += 1;
+    }
+    Ok(finish(ray, 0.5 * (lo + hi), iterations, &f, None))
+}
+
 /// The first root of f along the ray after t_min: bracketing by marching, then Newton's method
 /// with a bisection fallback whenever a Newton step leaves the bracket (or g' = 0). The
 /// derivative is g'(t) = ∇f·d with the given gradient, else a central difference.

@@ -14,6 +14,7 @@
 pub mod chart;
 pub mod dd;
 pub mod fresnel;
+pub mod implicit;
 pub mod local;
 pub mod quadric;
 pub mod sphere;
@@ -58,6 +59,11 @@ pub const FAMILIES: &[Family] = &[
         name: "triangle",
         what: "Möller–Trumbore against the watertight test",
         run: triangle::study,
+    },
+    Family {
+        name: "implicit",
+        what: "bisection, Newton–bisection, Illinois and sphere tracing by tolerance; a thin shell",
+        run: implicit::study,
     },
 ];
 
