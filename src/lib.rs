@@ -77,6 +77,8 @@ pub mod book {
     pub mod shadow {}
     #[doc = include_str!("../book/src/trace.md")]
     pub mod trace {}
+    #[doc = include_str!("../book/src/study.md")]
+    pub mod study {}
     #[doc = include_str!("../book/src/cli.md")]
     pub mod cli {}
     #[doc = include_str!("../book/src/exercises.md")]

@@ -647,8 +647,16 @@ fn a_rotated_cylinder_near_its_axis_keeps_t_in_its_own_frame() {
     let local = framed.intersect(&ray, 0.0, f64::INFINITY).unwrap().t;
     // The world ray's rounding (1e-16 in a unit direction) is 1e-8 of the angle: that is the
     // floor; the local frame reaches it.
-    assert!(((local - exact) / exact).abs() < 1e-7, "local frame: {local:e} vs {exact:e}");
+    assert!(
+        ((local - exact) / exact).abs() < 1e-7,
+        "local frame: {local:e} vs {exact:e}"
+    );
     // The world matrix's rounding swamps a = ε²: the world frame loses t.
-    let w = world.intersect(&ray, 0.0, f64::INFINITY, None).map_or(0.0, |h| h.t);
-    assert!(((w - exact) / exact).abs() > 1e-3, "world frame kept t: {w:e}");
+    let w = world
+        .intersect(&ray, 0.0, f64::INFINITY, None)
+        .map_or(0.0, |h| h.t);
+    assert!(
+        ((w - exact) / exact).abs() > 1e-3,
+        "world frame kept t: {w:e}"
+    );
 }

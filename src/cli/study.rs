@@ -208,8 +208,14 @@ pub fn all(out: &std::path::Path, quick: bool) -> Result<String, Failure> {
     let mut summary = String::new();
     for f in luz::study::FAMILIES {
         let table = (f.run)(luz::study::repetitions(quick));
-        write_atomically(&out.join(format!("{}.csv", f.name)), table.to_csv(false).as_bytes())?;
-        write_atomically(&out.join(format!("{}.svg", f.name)), chart(&table)?.as_bytes())?;
+        write_atomically(
+            &out.join(format!("{}.csv", f.name)),
+            table.to_csv(false).as_bytes(),
+        )?;
+        write_atomically(
+            &out.join(format!("{}.svg", f.name)),
+            chart(&table)?.as_bytes(),
+        )?;
         summary += &format!("{:<10} {}\n", f.name, f.what);
         for finding in &table.findings {
             summary += &format!("           - {finding}\n");

@@ -7,7 +7,7 @@
 //! |---|---|---|
 //! | [`chapter_roots`] | v = EO·V, d = √(r² − (EO·EO − v²)), P = E + (v − d)V | V is not unit length (wrong t); the eye is inside (v − d < 0: the point behind the eye); far, small spheres in f32 (EO·EO − v² cancels) |
 //! | [`naive_roots`] | t = (−b ∓ √(b² − 4ac))/2a | far, small spheres (b² − 4ac cancels); one root loses its digits when b² ≫ 4ac |
-//! | [`robust_roots`] | Δ = a(r² − \|f − (f·d/a)d\|²), q = b + sign(b)√Δ, t = c/q, q/a | — (tested below on each case above) |
+//! | [`robust_roots`] | Δ = a(r² − \|f − (f·d/a)d\|²), q = b + sign(b)√Δ, t = c/q, q/a | in f32 for far spheres: from D/r ≈ 10⁴ the rounding of the ray itself (2⁻²⁴ D at the sphere) turns hits near the rim into misses and back (`luz study sphere`); in f64 nothing up to D/r = 10⁸ |
 //!
 //! The robust method is the one of Haines, Günther and Akenine-Möller, "Precision Improvements
 //! for Ray/Sphere Intersection" (*Ray Tracing Gems*, 2019, ch. 7): the discriminant is computed

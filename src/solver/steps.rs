@@ -336,6 +336,21 @@ pub(crate) fn sphere(w: &mut Work, sphere: &Sphere, ray: &Ray, method: SphereMet
             ),
         ),
     };
+    let length = a.sqrt();
+    if method == SphereMethod::Chapter && (length - 1.0).abs() > 1e-12 {
+        w.note(format!(
+            "{} |d| = {}: {}",
+            w.t(
+                "The chapter's formula assumes a unit direction V, and here",
+                "A fórmula do capítulo supõe uma direção V unitária, e aqui"
+            ),
+            w.num(length),
+            w.t(
+                "its v − d is a distance, not a t: the point P_s + t d it gives is not on the sphere (normalise d, or use method=robust).",
+                "seu v − d é uma distância, não um t: o ponto P_s + t d que ele dá não está na esfera (normalize d, ou use method=robust)."
+            )
+        ));
+    }
     let Some(roots) = sphere.roots(ray, method) else {
         w.push(
             Step::new(w.t(
@@ -353,18 +368,24 @@ pub(crate) fn sphere(w: &mut Work, sphere: &Sphere, ray: &Ray, method: SphereMet
         w.answer(&w.t("meets", "intersecta"), Value::Text(no), "");
         return Ok(());
     };
-    w.push(
-        Step::new(w.t(
+    let text = match method {
+        SphereMethod::Robust => w.t(
             "The roots (computed by the stable pair q = −(b + sign(b)√(b² − ac)), t = c/q, q/a):",
             "As raízes (pelo par estável q = −(b + sign(b)√(b² − ac)), t = c/q, q/a):",
-        ))
-        .formula(f)
-        .with(substituted)
-        .value(
-            Value::points([("t₁", vec![roots.near]), ("t₂", vec![roots.far])]),
-            "",
         ),
-    );
+        SphereMethod::Chapter => w.t(
+            "The roots by the chapter's formula:",
+            "As raízes pela fórmula do capítulo:",
+        ),
+        SphereMethod::Naive => w.t(
+            "The roots by the textbook quadratic formula:",
+            "As raízes pela fórmula quadrática de livro:",
+        ),
+    };
+    w.push(Step::new(text).formula(f).with(substituted).value(
+        Value::points([("t₁", vec![roots.near]), ("t₂", vec![roots.far])]),
+        "",
+    ));
     let (p_near, p_far) = (ray.at(roots.near), ray.at(roots.far));
     w.push(
         Step::new(w.t(

@@ -163,8 +163,20 @@ fn draw<DB: DrawingBackend>(
             c.configure_mesh()
                 .x_desc(chart.x)
                 .y_desc(chart.y)
-                .x_label_formatter(&|v| if chart.log_x { tick_label(*v) } else { linear_label(*v) })
-                .y_label_formatter(&|v| if chart.log_y { tick_label(*v) } else { linear_label(*v) })
+                .x_label_formatter(&|v| {
+                    if chart.log_x {
+                        tick_label(*v)
+                    } else {
+                        linear_label(*v)
+                    }
+                })
+                .y_label_formatter(&|v| {
+                    if chart.log_y {
+                        tick_label(*v)
+                    } else {
+                        linear_label(*v)
+                    }
+                })
                 .light_line_style(WHITE.mix(0.0))
                 .draw()
                 .map_err(e)?;

@@ -90,7 +90,10 @@ pub fn study(reps: usize) -> Table {
         };
         interleaved_ns_per_call(ANGLES, reps, &mut [&mut a, &mut b, &mut s])
     };
-    for (m, method) in ["exact_from_cos", "exact_from_angle", "schlick"].iter().enumerate() {
+    for (m, method) in ["exact_from_cos", "exact_from_angle", "schlick"]
+        .iter()
+        .enumerate()
+    {
         for &ratio in &RATIOS {
             let (mut err_r, mut err_t) = (0.0f64, 0.0f64);
             for (th, c) in angles.iter().zip(&cosines) {
@@ -104,7 +107,9 @@ pub fn study(reps: usize) -> Table {
                 };
                 let (r, tt) = match m {
                     0 => fresnel(1.0, ratio, *c).map(|f| (f.reflectance, f.transmittance)),
-                    1 => fresnel_at_angle(1.0, ratio, *th).map(|f| (f.reflectance, f.transmittance)),
+                    1 => {
+                        fresnel_at_angle(1.0, ratio, *th).map(|f| (f.reflectance, f.transmittance))
+                    }
                     _ => schlick_reflectance(1.0, ratio, *c).map(|r| (r, 1.0 - r)),
                 }
                 .unwrap_or((f64::NAN, f64::NAN));

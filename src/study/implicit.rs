@@ -19,7 +19,12 @@ use std::hint::black_box;
 pub const TOLERANCES: [f64; 4] = [1e-3, 1e-6, 1e-9, 1e-12];
 
 /// The methods.
-pub const METHODS: [&str; 4] = ["bisection", "newton_bisection", "illinois", "sphere_tracing"];
+pub const METHODS: [&str; 4] = [
+    "bisection",
+    "newton_bisection",
+    "illinois",
+    "sphere_tracing",
+];
 
 const SHELL: f64 = 1e-3;
 
@@ -108,7 +113,10 @@ pub fn study(reps: usize) -> Table {
             }));
         }
     }
-    let mut refs: Vec<&mut dyn FnMut()> = runs.iter_mut().map(|b| b.as_mut() as &mut dyn FnMut()).collect();
+    let mut refs: Vec<&mut dyn FnMut()> = runs
+        .iter_mut()
+        .map(|b| b.as_mut() as &mut dyn FnMut())
+        .collect();
     let ns = interleaved_ns_per_call(sphere_rays.len(), reps, &mut refs);
     drop(refs);
     drop(runs);
@@ -116,8 +124,9 @@ pub fn study(reps: usize) -> Table {
         for (k, &tol) in TOLERANCES.iter().enumerate() {
             let (mut worst, mut iters) = (0.0f64, 0usize);
             for r in &sphere_rays {
-                let reference = dd::sphere_roots(r.origin.to_array(), r.direction.to_array(), [0.0; 3], 1.0)
-                    .map(|x| x.0);
+                let reference =
+                    dd::sphere_roots(r.origin.to_array(), r.direction.to_array(), [0.0; 3], 1.0)
+                        .map(|x| x.0);
                 let out = run(m, r, tol, false, true);
                 if let Outcome::Hit { iterations, .. } = out {
                     iters += iterations;

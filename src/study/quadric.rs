@@ -49,7 +49,11 @@ fn reference(o: DVec3, d: DVec3) -> Option<f64> {
         return None;
     }
     let sq = disc.sqrt();
-    let q = if b.is_negative() { -(b - sq) } else { -(b + sq) };
+    let q = if b.is_negative() {
+        -(b - sq)
+    } else {
+        -(b + sq)
+    };
     [(cc / q).to_f64(), (q / a).to_f64()]
         .into_iter()
         .filter(|t| *t > 0.0)
@@ -113,7 +117,11 @@ pub fn study(reps: usize) -> Table {
     };
     let mut ln = || {
         for r in rays {
-            black_box(framed_ref.roots(black_box(r)).map(|q| naive_ahead(q.coefficients)));
+            black_box(
+                framed_ref
+                    .roots(black_box(r))
+                    .map(|q| naive_ahead(q.coefficients)),
+            );
         }
     };
     let mut ls = || {

@@ -109,10 +109,17 @@ pub fn study(reps: usize) -> Table {
     };
     let (mut mt, mut wt) = (test(moller_trumbore), test(watertight));
     let (mut mtr, mut wtr) = (record(moller_trumbore), record(watertight));
-    let ns = interleaved_ns_per_call(rays.len(), reps, &mut [&mut mt, &mut wt, &mut mtr, &mut wtr]);
-    for (k, (name, f)) in [("moller_trumbore", moller_trumbore as Test), ("watertight", watertight)]
-        .iter()
-        .enumerate()
+    let ns = interleaved_ns_per_call(
+        rays.len(),
+        reps,
+        &mut [&mut mt, &mut wt, &mut mtr, &mut wtr],
+    );
+    for (k, (name, f)) in [
+        ("moller_trumbore", moller_trumbore as Test),
+        ("watertight", watertight),
+    ]
+    .iter()
+    .enumerate()
     {
         for &offset in &OFFSETS {
             let (e, en, v, vn) = cracks(*f, offset);
@@ -151,7 +158,11 @@ pub fn study(reps: usize) -> Table {
     let edge = t.numbers("edge_crack_rate");
     let vertex = t.numbers("vertex_crack_rate");
     let m = OFFSETS.len();
-    let worst = |k: usize| (k * m..(k + 1) * m).map(|i| edge[i].max(vertex[i])).fold(0.0, f64::max);
+    let worst = |k: usize| {
+        (k * m..(k + 1) * m)
+            .map(|i| edge[i].max(vertex[i]))
+            .fold(0.0, f64::max)
+    };
     t.findings = vec![
         format!(
             "Möller–Trumbore: {:.2} ns per test, up to {:.1} % of the rays through shared edges or vertices slip through",
