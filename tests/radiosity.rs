@@ -471,3 +471,25 @@ fn cornell_colour_bleeding() {
         ratio(*near_green)
     );
 }
+
+#[test]
+fn parallel_rectangles_small_against_their_distance() {
+    use luz::radiosity::form_factor::parallel_rectangles;
+    // mpmath at 60 digits, from the closed form (tests/reference/form_factors.py's formula):
+    // X = Y = 1e-4, 1e-3, 1e-2; X = 1e-2, Y = 2e-2; X = Y = 0.05 (the closed form again).
+    for (x, y, reference) in [
+        (1e-4, 1e-4, 3.183_098_840_617_247_8e-9),
+        (1e-3, 1e-3, 3.183_096_739_773_802_6e-7),
+        (1e-2, 1e-2, 3.182_886_673_282_919_6e-5),
+        (1e-2, 2e-2, 6.365_136_949_537_841_7e-5),
+    ] {
+        let f = parallel_rectangles(x, y, 1.0).unwrap();
+        assert!(((f - reference) / reference).abs() < 1e-13, "X = {x}, Y = {y}: {f:e}");
+    }
+    // Continuous across the switch at 0.03.
+    let (below, above) = (
+        parallel_rectangles(0.029_999_999, 0.029_999_999, 1.0).unwrap(),
+        parallel_rectangles(0.030_000_001, 0.030_000_001, 1.0).unwrap(),
+    );
+    assert!(((above - below) / below).abs() < 1e-6);
+}

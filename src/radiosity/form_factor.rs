@@ -19,18 +19,33 @@ use std::f64::consts::PI;
 /// F = 2/(πXY) [ ln √((1+X²)(1+Y²)/(1+X²+Y²)) + X√(1+Y²) atan(X/√(1+Y²))
 ///              + Y√(1+X²) atan(Y/√(1+X²)) − X atan X − Y atan Y ].
 ///
-/// Errors: a, b, c not > 0.
+/// For patches small against their distance (X, Y < 0.03) the closed form cancels, and its
+/// series is used instead (in the code). Errors: a, b, c not > 0.
 ///
 /// ```
 /// use luz::radiosity::form_factor::parallel_rectangles;
 /// // Opposite faces of a cube: 0.199825 (mpmath, 40 digits).
 /// assert!((parallel_rectangles(1.0, 1.0, 1.0)? - 0.19982489569838738).abs() < 1e-15);
+/// // Patches 10⁻⁴ of their distance: 3.183098840617247816833898e-9 (mpmath, 60 digits).
+/// let f = parallel_rectangles(1e-4, 1e-4, 1.0)?;
+/// assert!((f / 3.183098840617247816833898e-9 - 1.0).abs() < 1e-15);
 /// # Ok::<(), luz::Error>(())
 /// ```
 pub fn parallel_rectangles(a: f64, b: f64, c: f64) -> Result<f64> {
     let c = positive("c", c)?;
     let (x, y) = (positive("a", a)? / c, positive("b", b)? / c);
     let (x2, y2) = (x * x, y * y);
+    if x.max(y) < 0.03 {
+        // Small patches far apart: the bracket is X²Y²/4 made of terms of size X², which
+        // cancel (at X = Y = 10⁻⁴ it came out exactly 0, at 10⁻³ 9 × 10⁻⁵ off). Its series
+        // instead (sympy; the dropped terms are of degree 8, below 10⁻¹³ here), checked against
+        // the closed form in mpmath at 60 digits:
+        // F = XY/π [1 − (X² + Y²)/3 + (X⁴ + Y⁴)/5 + X²Y²/6 − (X⁶ + Y⁶)/7 − 2X²Y²(X² + Y²)/15].
+        let g = 1.0 - (x2 + y2) / 3.0 + (x2 * x2 + y2 * y2) / 5.0 + x2 * y2 / 6.0
+            - (x2 * x2 * x2 + y2 * y2 * y2) / 7.0
+            - 2.0 * x2 * y2 * (x2 + y2) / 15.0;
+        return Ok(x * y / PI * g);
+    }
     let (sx, sy) = ((1.0 + x2).sqrt(), (1.0 + y2).sqrt());
     Ok(2.0 / (PI * x * y)
         * (0.5 * ((1.0 + x2) * (1.0 + y2) / (1.0 + x2 + y2)).ln()
