@@ -224,6 +224,8 @@ enum Study {
     Quadric(FamilyArgs),
     /// Ray–implicit surface: root finders and sphere tracing by tolerance, and a thin shell.
     Implicit(FamilyArgs),
+    /// Radiosity: form factors (contour, quadrature, hemicube, hemisphere), the three solvers.
+    Radiosity(FamilyArgs),
     /// Every family: a CSV and an SVG chart each, into a folder.
     All {
         /// The folder to write (created if missing).
@@ -361,6 +363,9 @@ fn main() -> ExitCode {
         Command::Study {
             what: Study::Implicit(a),
         } => cli::study::family("implicit", a.format, a.chart.as_deref(), a.quick),
+        Command::Study {
+            what: Study::Radiosity(a),
+        } => cli::study::family("radiosity", a.format, a.chart.as_deref(), a.quick),
         Command::Study {
             what: Study::All { out, quick },
         } => cli::study::all(&out, quick),

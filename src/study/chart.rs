@@ -62,7 +62,13 @@ fn series(table: &Table, chart: &Chart) -> Vec<(String, Vec<(f64, f64)>)> {
         return Vec::new();
     };
     let mut out: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
+    let only = chart.only.and_then(|(c, v)| Some((table.column(c)?, v)));
     for row in &table.rows {
+        if let Some((k, v)) = only
+            && row[k] != Cell::Text(v.to_string())
+        {
+            continue;
+        }
         let (Cell::Number(x), Cell::Number(y)) = (&row[xk], &row[yk]) else {
             continue;
         };
@@ -243,7 +249,7 @@ fn draw<DB: DrawingBackend>(
 /// t.push(vec!["a".into(), 10.0.into(), 1e-6.into()]);
 /// t.push(vec!["b".into(), 20.0.into(), 1e-12.into()]);
 /// t.charts.push(Chart { title: "error against cost", x: "ns", y: "error", series: &["method"],
-///     log_x: true, log_y: true, pareto: true, floors: vec![], worst_per_series: true });
+///     log_x: true, log_y: true, pareto: true, floors: vec![], worst_per_series: true, only: None });
 /// let svg = luz::study::chart::svg(&t).unwrap();
 /// assert!(svg.starts_with("<svg") && svg.contains("10⁻⁶"));
 /// ```

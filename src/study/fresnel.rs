@@ -137,6 +137,7 @@ pub fn study(reps: usize) -> Table {
         pareto: false,
         floors: vec![("10⁻⁶".into(), 1e-6)],
         worst_per_series: false,
+        only: None,
     });
     t.charts.push(Chart {
         title: "largest error of R against cost",
@@ -148,6 +149,7 @@ pub fn study(reps: usize) -> Table {
         pareto: true,
         floors: vec![],
         worst_per_series: true,
+        only: None,
     });
     // Where the cosine cannot carry the angle: fresnel (from cos θ) against snell.
     let (mut disagree_cos, mut disagree_angle, mut of) = (0, 0, 0);

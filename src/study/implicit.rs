@@ -161,6 +161,7 @@ pub fn study(reps: usize) -> Table {
         pareto: true,
         floors: vec![("10⁻⁶".into(), 1e-6)],
         worst_per_series: false,
+        only: None,
     });
     t.charts.push(Chart {
         title: "iterations against tolerance",
@@ -172,6 +173,7 @@ pub fn study(reps: usize) -> Table {
         pareto: false,
         floors: vec![],
         worst_per_series: false,
+        only: None,
     });
     let err = t.numbers("max_abs_error_t");
     let cost = t.numbers("ns_per_test");

@@ -89,6 +89,7 @@ pub fn study(reps: usize) -> Table {
         pareto: false,
         floors: vec![],
         worst_per_series: false,
+        only: None,
     });
     let diff = t.numbers("max_abs_difference");
     let m = EXPONENTS.len();

@@ -17,6 +17,7 @@ pub mod fresnel;
 pub mod implicit;
 pub mod local;
 pub mod quadric;
+pub mod radiosity;
 pub mod sphere;
 pub mod table;
 pub mod triangle;
@@ -59,6 +60,11 @@ pub const FAMILIES: &[Family] = &[
         name: "triangle",
         what: "Möller–Trumbore against the watertight test",
         run: triangle::study,
+    },
+    Family {
+        name: "radiosity",
+        what: "form factors (contour, quadrature, hemicube, hemisphere) and the three solvers",
+        run: radiosity::study,
     },
     Family {
         name: "implicit",

@@ -167,6 +167,7 @@ pub fn study(reps: usize) -> Table {
         pareto: false,
         floors: vec![("10⁻⁶".into(), 1e-6)],
         worst_per_series: false,
+        only: None,
     });
     t.charts.push(Chart {
         title: "worst error against cost",
@@ -178,6 +179,7 @@ pub fn study(reps: usize) -> Table {
         pareto: true,
         floors: vec![],
         worst_per_series: true,
+        only: None,
     });
     let err = t.numbers("relative_error_t");
     let m = ANGLES.len();

@@ -228,6 +228,7 @@ pub fn study(reps: usize) -> Table {
         pareto: false,
         floors,
         worst_per_series: false,
+        only: None,
     });
     t.charts.push(Chart {
         title: "hit or miss wrong near the rim (against the f64 ray)",
@@ -239,6 +240,7 @@ pub fn study(reps: usize) -> Table {
         pareto: false,
         floors: vec![],
         worst_per_series: false,
+        only: None,
     });
     t.charts.push(Chart {
         title: "worst error over the sweep against cost",
@@ -250,6 +252,7 @@ pub fn study(reps: usize) -> Table {
         pareto: true,
         floors: vec![],
         worst_per_series: true,
+        only: None,
     });
     t.findings = findings(&t);
     t

@@ -82,6 +82,8 @@ pub struct Chart {
     /// Draw each series as one point: its largest y at its first x (a method's worst error
     /// against its cost).
     pub worst_per_series: bool,
+    /// Draw only the rows whose label column (first) has this value (second).
+    pub only: Option<(&'static str, &'static str)>,
 }
 
 /// A family's study.

@@ -143,6 +143,7 @@ pub fn study(reps: usize) -> Table {
         pareto: false,
         floors: vec![],
         worst_per_series: false,
+        only: None,
     });
     t.charts.push(Chart {
         title: "cracks at the shared vertex against cost",
@@ -154,6 +155,7 @@ pub fn study(reps: usize) -> Table {
         pareto: true,
         floors: vec![],
         worst_per_series: true,
+        only: None,
     });
     let edge = t.numbers("edge_crack_rate");
     let vertex = t.numbers("vertex_crack_rate");

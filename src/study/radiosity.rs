@@ -1,0 +1,213 @@
+//! The radiosity family.
+//!
+//! - Form factors between two parallel unit squares 1 apart (reference: Howell's closed form,
+//!   [`parallel_rectangles`], 0.19982489569838738): the contour integral
+//!   ([`patch_to_patch`]) and plain quadrature ([`quadrature`]) at Gauss orders 1 to 8, the
+//!   hemicube and the hemisphere at the patch centre at resolutions 8 to 512 — whose error
+//!   stops falling at the centre's bias, the difference between the factor from the centre and
+//!   the patch's mean — and the hemicube 256 averaged over k × k sub-patches of the emitter
+//!   (k = 1 to 8), which removes that bias. Relative error against seconds per factor.
+//! - The three solvers on the unit cube (96 patches, exact form factors): the residual after
+//!   each iteration against the time spent.
+
+use super::median;
+use super::table::{Chart, Table, accuracy, label, timing};
+use crate::radiosity::form_factor::{parallel_rectangles, patch_to_patch, quadrature};
+use crate::radiosity::hemicube::{Hemicube, hemisphere_form_factors};
+use crate::radiosity::solve::SolveOptions;
+use crate::radiosity::{FormFactorMethod, RoomSpec, Solver};
+use glam::DVec3;
+use std::hint::black_box;
+use std::time::Instant;
+
+const FLOOR: [DVec3; 4] = [
+    DVec3::new(0.0, 0.0, 0.0),
+    DVec3::new(1.0, 0.0, 0.0),
+    DVec3::new(1.0, 1.0, 0.0),
+    DVec3::new(0.0, 1.0, 0.0),
+];
+const CEILING: [DVec3; 4] = [
+    DVec3::new(0.0, 0.0, 1.0),
+    DVec3::new(0.0, 1.0, 1.0),
+    DVec3::new(1.0, 1.0, 1.0),
+    DVec3::new(1.0, 0.0, 1.0),
+];
+
+/// The median seconds of `reps` runs of `f`, and its last value.
+fn seconds<T>(reps: usize, mut f: impl FnMut() -> T) -> (f64, T) {
+    let mut times = Vec::new();
+    let mut last = None;
+    for _ in 0..reps.max(1) {
+        let start = Instant::now();
+        let v = black_box(f());
+        times.push(start.elapsed().as_secs_f64());
+        last = Some(v);
+    }
+    (median(&times).unwrap_or(0.0), last.expect("one run"))
+}
+
+fn centre_factor(resolution: usize, hemisphere: bool, centre: DVec3) -> f64 {
+    let target = vec![CEILING.to_vec()];
+    let f = if hemisphere {
+        hemisphere_form_factors(centre, DVec3::Z, &target, None, resolution)
+    } else {
+        Hemicube::new(resolution).and_then(|h| h.form_factors(centre, DVec3::Z, &target, None))
+    };
+    f.map_or(f64::NAN, |v| v[0])
+}
+
+/// Runs the study (`reps` timed runs per measurement, at most 5 for the slow ones).
+///
+/// ```
+/// let t = luz::study::radiosity::study(1);
+/// assert!(t.rows.len() > 20);
+/// ```
+#[must_use]
+pub fn study(reps: usize) -> Table {
+    let mut t = Table::new(
+        "radiosity",
+        "form factors (contour, quadrature, hemicube, hemisphere) and the three solvers",
+        vec![
+            label("part"),
+            label("method"),
+            accuracy("parameter"),
+            accuracy("relative_error"),
+            timing("seconds"),
+        ],
+    );
+    let exact = parallel_rectangles(1.0, 1.0, 1.0).expect("unit squares");
+    let rel = |f: f64| ((f - exact) / exact).abs();
+    let few = reps.clamp(1, 5);
+    for order in [1, 2, 4, 8] {
+        let (s, f) = seconds(reps, || patch_to_patch(&FLOOR, &CEILING, order).unwrap_or(f64::NAN));
+        t.push(vec!["form_factor".into(), "contour".into(), (order as f64).into(), rel(f).into(), s.into()]);
+        let (s, f) = seconds(reps, || quadrature(&FLOOR, &CEILING, order).unwrap_or(f64::NAN));
+        t.push(vec!["form_factor".into(), "quadrature".into(), (order as f64).into(), rel(f).into(), s.into()]);
+    }
+    let centre = DVec3::new(0.5, 0.5, 0.0);
+    for res in [8, 32, 128, 512] {
+        let (s, f) = seconds(few, || centre_factor(res, false, centre));
+        t.push(vec!["form_factor".into(), "hemicube_centre".into(), (res as f64).into(), rel(f).into(), s.into()]);
+    }
+    for res in [8, 32, 128] {
+        let (s, f) = seconds(few, || centre_factor(res, true, centre));
+        t.push(vec!["form_factor".into(), "hemisphere_centre".into(), (res as f64).into(), rel(f).into(), s.into()]);
+    }
+    for k in [1, 2, 4, 8] {
+        let (s, f) = seconds(few, || {
+            let mut sum = 0.0;
+            for i in 0..k {
+                for j in 0..k {
+                    let p = DVec3::new((i as f64 + 0.5) / k as f64, (j as f64 + 0.5) / k as f64, 0.0);
+                    sum += centre_factor(256, false, p);
+                }
+            }
+            sum / (k * k) as f64
+        });
+        t.push(vec!["form_factor".into(), "hemicube_256_subdivided".into(), (k as f64).into(), rel(f).into(), s.into()]);
+    }
+    // The solvers on the unit cube with exact form factors.
+    let spec = RoomSpec::from_json(include_str!("../../exercises/rooms/unit-cube.json")).expect("shipped room");
+    if let Ok(room) = spec.build()
+        && let Ok(ff) = room.form_factors(FormFactorMethod::Exact { order: 4 })
+    {
+        let opts = SolveOptions {
+            tolerance: 1e-13,
+            max_iterations: 100_000,
+        };
+        for (name, solver) in [
+            ("jacobi", Solver::Jacobi),
+            ("gauss_seidel", Solver::GaussSeidel),
+            ("progressive", Solver::Progressive),
+        ] {
+            let (s, sol) = seconds(few, || room.solve(&ff, solver, &opts));
+            let Ok(sol) = sol else { continue };
+            let residuals = &sol.channels[0].residuals;
+            let n = residuals.len().max(1);
+            // Every iteration for the sweeps; every 20th shot for progressive refinement.
+            let stride = if n > 200 { n / 100 } else { 1 };
+            for (k, r) in residuals.iter().enumerate().step_by(stride) {
+                t.push(vec![
+                    "solver".into(),
+                    name.into(),
+                    ((k + 1) as f64).into(),
+                    (*r).into(),
+                    (s * (k + 1) as f64 / n as f64).into(),
+                ]);
+            }
+        }
+    }
+    t.charts.push(Chart {
+        title: "form factor between two unit squares: error against time",
+        x: "seconds",
+        y: "relative_error",
+        series: &["method"],
+        log_x: true,
+        log_y: true,
+        pareto: true,
+        floors: vec![("10⁻⁶".into(), 1e-6)],
+        worst_per_series: false,
+        only: Some(("part", "form_factor")),
+    });
+    t.charts.push(Chart {
+        title: "solvers on the unit cube: residual against time",
+        x: "seconds",
+        y: "relative_error",
+        series: &["method"],
+        log_x: true,
+        log_y: true,
+        pareto: false,
+        floors: vec![],
+        worst_per_series: false,
+        only: Some(("part", "solver")),
+    });
+    t.findings = findings(&t);
+    t
+}
+
+fn findings(t: &Table) -> Vec<String> {
+    let err = t.numbers("relative_error");
+    let secs = t.numbers("seconds");
+    let param = t.numbers("parameter");
+    let rows: Vec<(String, String)> = t
+        .rows
+        .iter()
+        .map(|r| (t.series_name(r, &["part"]), t.series_name(r, &["method"])))
+        .collect();
+    let ff: Vec<usize> = (0..rows.len()).filter(|&i| rows[i].0 == "form_factor").collect();
+    let mut out = Vec::new();
+    if let Some(&i) = ff
+        .iter()
+        .filter(|&&i| err[i] <= 1e-6)
+        .min_by(|a, b| secs[**a].total_cmp(&secs[**b]))
+    {
+        out.push(format!(
+            "fastest form factor meeting 10⁻⁶: {} at {} ({:.1} µs)",
+            rows[i].1,
+            param[i],
+            secs[i] * 1e6
+        ));
+    }
+    let best_centre = ff
+        .iter()
+        .filter(|&&i| rows[i].1 == "hemicube_centre")
+        .map(|&i| err[i])
+        .fold(f64::INFINITY, f64::min);
+    out.push(format!(
+        "the hemicube at the patch centre stops at a relative error of {best_centre:.1e} however fine (the centre's factor is not the patch's mean: the bias); averaging over k × k sub-patches removes it like 1/k²"
+    ));
+    for solver in ["jacobi", "gauss_seidel", "progressive"] {
+        let its: Vec<usize> = (0..rows.len()).filter(|&i| rows[i].1 == solver).collect();
+        if let Some(&last) = its.last() {
+            let to_1e6 = its.iter().find(|&&i| err[i] <= 1e-6);
+            out.push(format!(
+                "{solver}: residual {:.0e} after {} iterations, {:.2} ms; 10⁻⁶ after {}",
+                err[last],
+                param[last],
+                secs[last] * 1e3,
+                to_1e6.map_or("—".into(), |&i| format!("{} iterations, {:.2} ms", param[i], secs[i] * 1e3))
+            ));
+        }
+    }
+    out
+}
