@@ -226,6 +226,8 @@ enum Study {
     Implicit(FamilyArgs),
     /// Radiosity: form factors (contour, quadrature, hemicube, hemisphere), the three solvers.
     Radiosity(FamilyArgs),
+    /// Shading: flat, Gouraud and Phong against exact per-pixel shading of a sphere.
+    Shading(FamilyArgs),
     /// Every family: a CSV and an SVG chart each, into a folder.
     All {
         /// The folder to write (created if missing).
@@ -366,6 +368,9 @@ fn main() -> ExitCode {
         Command::Study {
             what: Study::Radiosity(a),
         } => cli::study::family("radiosity", a.format, a.chart.as_deref(), a.quick),
+        Command::Study {
+            what: Study::Shading(a),
+        } => cli::study::family("shading", a.format, a.chart.as_deref(), a.quick),
         Command::Study {
             what: Study::All { out, quick },
         } => cli::study::all(&out, quick),

@@ -18,6 +18,7 @@ pub mod implicit;
 pub mod local;
 pub mod quadric;
 pub mod radiosity;
+pub mod shading;
 pub mod sphere;
 pub mod table;
 pub mod triangle;
@@ -60,6 +61,11 @@ pub const FAMILIES: &[Family] = &[
         name: "triangle",
         what: "Möller–Trumbore against the watertight test",
         run: triangle::study,
+    },
+    Family {
+        name: "shading",
+        what: "flat, Gouraud and Phong shading of a tessellated sphere against per-pixel rays",
+        run: shading::study,
     },
     Family {
         name: "radiosity",

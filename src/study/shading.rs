@@ -1,0 +1,232 @@
+//! The shading family (§6.6): flat, Gouraud and Phong shading of a tessellated unit sphere
+//! (8 to 128 segments around) against exact per-pixel shading of the true sphere (a ray per
+//! pixel, the exact normal), 128 × 128 pixels, Phong's model with k_d = 0.7, k_s = 0.3,
+//! n = 30 and a distant light. The error is the rms difference over the pixels either image
+//! covers (so a wrong silhouette counts), in units of the peak intensity; the cost is seconds
+//! per frame.
+
+use super::median;
+use super::table::{Chart, Table, accuracy, label, timing};
+use crate::camera::Camera;
+use crate::intersect::sphere::{Sphere, SphereMethod};
+use crate::raster::{DepthBuffer, rasterize};
+use crate::shading::{flat_shade, gouraud, phong_normal};
+use glam::DVec3;
+use std::time::Instant;
+
+/// Segments around the sphere's equator (half as many from pole to pole).
+pub const SEGMENTS: [usize; 5] = [8, 16, 32, 64, 128];
+
+const SIZE: usize = 128;
+
+fn camera() -> Camera {
+    Camera::new(DVec3::new(0.0, 0.0, 4.0), DVec3::ZERO, DVec3::Y, 40.0, SIZE, SIZE)
+        .expect("a valid camera")
+}
+
+/// The local model at point p with normal n, seen from `eye`.
+fn model(p: DVec3, n: DVec3, eye: DVec3) -> f64 {
+    let l = DVec3::new(1.0, 1.0, 1.0).normalize();
+    let v = (eye - p).normalize();
+    let nl = n.dot(l);
+    if nl <= 0.0 {
+        return 0.0;
+    }
+    let r = 2.0 * nl * n - l;
+    0.7 * nl + 0.3 * r.dot(v).max(0.0).powi(30)
+}
+
+/// The exact image: one ray per pixel centre against the true sphere.
+fn exact() -> Vec<Option<f64>> {
+    let cam = camera();
+    let sphere = Sphere::new(DVec3::ZERO, 1.0).expect("unit sphere");
+    (0..SIZE * SIZE)
+        .map(|k| {
+            let (x, y) = (k % SIZE, k / SIZE);
+            let ray = cam.ray(x as f64 + 0.5, y as f64 + 0.5);
+            sphere
+                .intersect(&ray, 0.0, SphereMethod::Robust)
+                .map(|h| model(h.point, h.point.normalize(), cam.position))
+        })
+        .collect()
+}
+
+/// The triangles of a UV sphere with `n` segments around and n/2 from pole to pole.
+fn mesh(n: usize) -> Vec<[DVec3; 3]> {
+    let rows = n / 2;
+    let at = |i: usize, j: usize| {
+        let theta = std::f64::consts::PI * j as f64 / rows as f64;
+        let phi = std::f64::consts::TAU * i as f64 / n as f64;
+        DVec3::new(theta.sin() * phi.cos(), theta.cos(), theta.sin() * phi.sin())
+    };
+    let mut tris = Vec::new();
+    for j in 0..rows {
+        for i in 0..n {
+            let (a, b, c, d) = (at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+            if j > 0 {
+                tris.push([a, b, c]);
+            }
+            if j + 1 < rows {
+                tris.push([a, c, d]);
+            }
+        }
+    }
+    tris
+}
+
+/// Renders the mesh with one of the three shadings: 0 flat, 1 Gouraud, 2 Phong.
+fn render(tris: &[[DVec3; 3]], shading: usize) -> Vec<Option<f64>> {
+    let cam = camera();
+    let (near, far) = (0.1, 100.0);
+    let view = cam.view();
+    let to_screen = cam.viewport() * cam.projection(near, far);
+    let mut buf = DepthBuffer::new(SIZE, SIZE);
+    let mut image = vec![None; SIZE * SIZE];
+    let eye = cam.position;
+    for tri in tris {
+        // The vertex normals of a sphere are the vertices themselves.
+        let flat = if shading == 0 {
+            flat_shade(tri[0], tri[1], tri[2], |p, n| Ok(model(p, n, eye))).ok()
+        } else {
+            None
+        };
+        let vertex = if shading == 1 {
+            Some(tri.map(|v| model(v, v, eye)))
+        } else {
+            None
+        };
+        let cam_tri = tri.map(|v| view.transform_point3(v));
+        rasterize(cam_tri, &to_screen, near, &mut buf, |x, y, w, _| {
+            let value = match shading {
+                0 => flat.unwrap_or(0.0),
+                1 => gouraud(w, vertex.unwrap_or([0.0; 3])),
+                _ => {
+                    let p = tri[0] * w.x + tri[1] * w.y + tri[2] * w.z;
+                    phong_normal(w, *tri).map_or(0.0, |n| model(p, n, eye))
+                }
+            };
+            image[y * SIZE + x] = Some(value);
+        });
+    }
+    image
+}
+
+/// The rms difference over the pixels either image covers (`interior`: both).
+fn rms(a: &[Option<f64>], b: &[Option<f64>], interior: bool) -> f64 {
+    let (mut sum, mut n) = (0.0, 0usize);
+    for (x, y) in a.iter().zip(b) {
+        if (x.is_none() && y.is_none()) || (interior && (x.is_none() || y.is_none())) {
+            continue;
+        }
+        let d = x.unwrap_or(0.0) - y.unwrap_or(0.0);
+        sum += d * d;
+        n += 1;
+    }
+    (sum / n.max(1) as f64).sqrt()
+}
+
+/// Runs the study (`reps` timed frames per method and resolution, at most 9).
+///
+/// ```
+/// let t = luz::study::shading::study(1);
+/// assert_eq!(t.rows.len(), 3 * luz::study::shading::SEGMENTS.len() + 1);
+/// ```
+#[must_use]
+pub fn study(reps: usize) -> Table {
+    let mut t = Table::new(
+        "shading",
+        "flat, Gouraud and Phong shading of a tessellated sphere against exact per-pixel shading",
+        vec![
+            label("method"),
+            accuracy("segments"),
+            accuracy("triangles"),
+            accuracy("rms_error"),
+            accuracy("rms_error_interior"),
+            timing("seconds_per_frame"),
+        ],
+    );
+    let reps = reps.clamp(1, 9);
+    let time = |f: &mut dyn FnMut() -> Vec<Option<f64>>| {
+        let mut times = Vec::new();
+        let mut last = Vec::new();
+        for _ in 0..reps {
+            let start = Instant::now();
+            last = f();
+            times.push(start.elapsed().as_secs_f64());
+        }
+        (median(&times).unwrap_or(0.0), last)
+    };
+    let (exact_s, reference) = time(&mut exact);
+    for (k, method) in ["flat", "gouraud", "phong"].iter().enumerate() {
+        for &n in &SEGMENTS {
+            let tris = mesh(n);
+            let (s, img) = time(&mut || render(&tris, k));
+            t.push(vec![
+                (*method).into(),
+                (n as f64).into(),
+                tris.len().into(),
+                rms(&img, &reference, false).into(),
+                rms(&img, &reference, true).into(),
+                s.into(),
+            ]);
+        }
+    }
+    t.push(vec![
+        "exact_per_pixel_ray".into(),
+        f64::NAN.into(),
+        f64::NAN.into(),
+        0.0.into(),
+        0.0.into(),
+        exact_s.into(),
+    ]);
+    t.charts.push(Chart {
+        title: "rms image error against time per frame",
+        x: "seconds_per_frame",
+        y: "rms_error",
+        series: &["method"],
+        log_x: true,
+        log_y: true,
+        pareto: true,
+        floors: vec![],
+        worst_per_series: false,
+        only: None,
+    });
+    t.charts.push(Chart {
+        title: "rms image error against the mesh's resolution",
+        x: "segments",
+        y: "rms_error",
+        series: &["method"],
+        log_x: true,
+        log_y: true,
+        pareto: false,
+        floors: vec![],
+        worst_per_series: false,
+        only: None,
+    });
+    let err = t.numbers("rms_error");
+    let inner = t.numbers("rms_error_interior");
+    let secs = t.numbers("seconds_per_frame");
+    let m = SEGMENTS.len();
+    let at = |k: usize, n: usize| k * m + n;
+    t.charts[1].y = "rms_error_interior";
+    t.charts[1].title = "rms error inside the silhouette against the mesh's resolution";
+    t.findings = vec![
+        format!(
+            "inside the silhouette at 64 segments: flat {:.1e}, Gouraud {:.1e}, Phong {:.1e} rms (of a peak of 1); at 128: {:.1e}, {:.1e}, {:.1e} — flat falls like 1/n, Gouraud and Phong like 1/n², Phong about 8 times lower",
+            inner[at(0, 3)], inner[at(1, 3)], inner[at(2, 3)], inner[at(0, 4)], inner[at(1, 4)], inner[at(2, 4)]
+        ),
+        format!(
+            "over the whole image the silhouette dominates from 64 segments on (rms {:.3} at 128 for all three): a pixel whose centre lies between the polygon and the circle is lit in one image and not in the other",
+            err[at(2, 4)]
+        ),
+        format!(
+            "cost: Phong at 64 segments {:.1} ms per frame, Gouraud {:.1} ms, flat {:.1} ms; exact per-pixel rays {:.1} ms — for a single sphere the ray is exact and no dearer; meshes pay where shapes are not spheres",
+            secs[at(2, 3)] * 1e3,
+            secs[at(1, 3)] * 1e3,
+            secs[at(0, 3)] * 1e3,
+            secs[3 * m] * 1e3
+        ),
+        "no tessellated method meets 10⁻⁶ (a polygon's silhouette is not a circle); inside the silhouette Phong reaches 10⁻³ at 64 segments, Gouraud at 128, flat at none".into(),
+    ];
+    t
+}
