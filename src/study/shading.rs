@@ -226,7 +226,18 @@ pub fn study(reps: usize) -> Table {
             secs[at(0, 3)] * 1e3,
             secs[3 * m] * 1e3
         ),
-        "no tessellated method meets 10⁻⁶ (a polygon's silhouette is not a circle); inside the silhouette Phong reaches 10⁻³ at 64 segments, Gouraud at 128, flat at none".into(),
+        format!(
+            "no tessellated method meets 10⁻⁶ (a polygon's silhouette is not a circle); inside the silhouette 10⁻³ is reached by {}",
+            ["flat", "Gouraud", "Phong"]
+                .iter()
+                .enumerate()
+                .map(|(k, name)| match (0..m).find(|&i| inner[at(k, i)] <= 1e-3) {
+                    Some(i) => format!("{name} at {} segments", SEGMENTS[i]),
+                    None => format!("{name} at none up to {}", SEGMENTS[m - 1]),
+                })
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
     ];
     t
 }
