@@ -228,6 +228,8 @@ enum Study {
     Radiosity(FamilyArgs),
     /// Shading: flat, Gouraud and Phong against exact per-pixel shading of a sphere.
     Shading(FamilyArgs),
+    /// Shadows: the shadow map by resolution and bias, and shadow volumes, against rays.
+    Shadows(FamilyArgs),
     /// Every family: a CSV and an SVG chart each, into a folder.
     All {
         /// The folder to write (created if missing).
@@ -371,6 +373,9 @@ fn main() -> ExitCode {
         Command::Study {
             what: Study::Shading(a),
         } => cli::study::family("shading", a.format, a.chart.as_deref(), a.quick),
+        Command::Study {
+            what: Study::Shadows(a),
+        } => cli::study::family("shadows", a.format, a.chart.as_deref(), a.quick),
         Command::Study {
             what: Study::All { out, quick },
         } => cli::study::all(&out, quick),

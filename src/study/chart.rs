@@ -197,7 +197,9 @@ fn draw<DB: DrawingBackend>(
             }
             for (i, (name, pts)) in data.iter().enumerate() {
                 let color = PALETTE[i % PALETTE.len()];
-                c.draw_series(LineSeries::new(pts.iter().copied(), color.stroke_width(2)))
+                // A cost chart is a scatter: its points are settings, not a curve.
+                let width = if chart.pareto { 0 } else { 2 };
+                c.draw_series(LineSeries::new(pts.iter().copied(), color.stroke_width(width)))
                     .map_err(e)?
                     .label(name.as_str())
                     .legend(move |(x, y)| {

@@ -19,6 +19,7 @@ pub mod local;
 pub mod quadric;
 pub mod radiosity;
 pub mod shading;
+pub mod shadows;
 pub mod sphere;
 pub mod table;
 pub mod triangle;
@@ -66,6 +67,11 @@ pub const FAMILIES: &[Family] = &[
         name: "shading",
         what: "flat, Gouraud and Phong shading of a tessellated sphere against per-pixel rays",
         run: shading::study,
+    },
+    Family {
+        name: "shadows",
+        what: "the shadow map by resolution and bias, and shadow volumes, against shadow rays",
+        run: shadows::study,
     },
     Family {
         name: "radiosity",
