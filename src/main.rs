@@ -230,6 +230,8 @@ enum Study {
     Shading(FamilyArgs),
     /// Shadows: the shadow map by resolution and bias, and shadow volumes, against rays.
     Shadows(FamilyArgs),
+    /// The tracer: depth and area-light samples against image error and time.
+    Tracer(FamilyArgs),
     /// Every family: a CSV and an SVG chart each, into a folder.
     All {
         /// The folder to write (created if missing).
@@ -376,6 +378,9 @@ fn main() -> ExitCode {
         Command::Study {
             what: Study::Shadows(a),
         } => cli::study::family("shadows", a.format, a.chart.as_deref(), a.quick),
+        Command::Study {
+            what: Study::Tracer(a),
+        } => cli::study::family("tracer", a.format, a.chart.as_deref(), a.quick),
         Command::Study {
             what: Study::All { out, quick },
         } => cli::study::all(&out, quick),

@@ -22,6 +22,7 @@ pub mod shading;
 pub mod shadows;
 pub mod sphere;
 pub mod table;
+pub mod tracer;
 pub mod triangle;
 
 use crate::intersect::Ray;
@@ -82,6 +83,11 @@ pub const FAMILIES: &[Family] = &[
         name: "implicit",
         what: "bisection, Newton–bisection, Illinois and sphere tracing by tolerance; a thin shell",
         run: implicit::study,
+    },
+    Family {
+        name: "tracer",
+        what: "the ray tree's depth and the area light's samples against image error and time",
+        run: tracer::study,
     },
 ];
 
