@@ -232,6 +232,17 @@ enum Study {
     Shadows(FamilyArgs),
     /// The tracer: depth and area-light samples against image error and time.
     Tracer(FamilyArgs),
+    /// For each object of a scene, the cheapest method and precision within a tolerance.
+    Advise {
+        /// The scene file.
+        scene: std::path::PathBuf,
+        /// The largest error allowed, relative to each object's size.
+        #[arg(long, default_value_t = 1e-6)]
+        tolerance: f64,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = cli::study::TableFormat::Text)]
+        format: cli::study::TableFormat,
+    },
     /// Every family: a CSV and an SVG chart each, into a folder.
     All {
         /// The folder to write (created if missing).
@@ -381,6 +392,14 @@ fn main() -> ExitCode {
         Command::Study {
             what: Study::Tracer(a),
         } => cli::study::family("tracer", a.format, a.chart.as_deref(), a.quick),
+        Command::Study {
+            what:
+                Study::Advise {
+                    scene,
+                    tolerance,
+                    format,
+                },
+        } => cli::study::advise(&scene, tolerance, format),
         Command::Study {
             what: Study::All { out, quick },
         } => cli::study::all(&out, quick),

@@ -223,3 +223,31 @@ pub fn all(out: &std::path::Path, quick: bool) -> Result<String, Failure> {
     }
     Ok(summary)
 }
+
+/// `luz study advise SCENE`.
+pub fn advise(
+    scene: &std::path::Path,
+    tolerance: f64,
+    format: TableFormat,
+) -> Result<String, Failure> {
+    if !(tolerance.is_finite() && tolerance > 0.0) {
+        return Err(Failure::by(|l| {
+            format!(
+                "--tolerance {}: {}",
+                l.num(tolerance),
+                l.pick("expected a finite number > 0", "esperado um número finito > 0")
+            )
+        }));
+    }
+    let text = std::fs::read_to_string(scene)
+        .map_err(|e| Failure::unreadable(("scene file", "o arquivo da cena"), scene, &e))?;
+    let spec = luz::trace::scene::SceneSpec::from_json(&text)
+        .map_err(|e| Failure::in_file(scene, e))?;
+    spec.build().map_err(|e| Failure::in_file(scene, e))?;
+    let table = luz::study::advise::advise(&spec, tolerance, luz::study::repetitions(true));
+    Ok(match format {
+        TableFormat::Text => table.to_text(),
+        TableFormat::Json => serde_json::to_string_pretty(&table)? + "\n",
+        TableFormat::Csv => table.to_csv(false),
+    })
+}

@@ -11,6 +11,7 @@
 //! No timing is ever asserted in a test: speed depends on the machine. The tests check that the
 //! study runs and that its accuracy verdicts are the ones the stability tests establish.
 
+pub mod advise;
 pub mod chart;
 pub mod dd;
 pub mod fresnel;
