@@ -484,7 +484,10 @@ fn parallel_rectangles_small_against_their_distance() {
         (1e-2, 2e-2, 6.365_136_949_537_841_7e-5),
     ] {
         let f = parallel_rectangles(x, y, 1.0).unwrap();
-        assert!(((f - reference) / reference).abs() < 1e-13, "X = {x}, Y = {y}: {f:e}");
+        assert!(
+            ((f - reference) / reference).abs() < 1e-13,
+            "X = {x}, Y = {y}: {f:e}"
+        );
     }
     // Continuous across the switch at 0.03.
     let (below, above) = (

@@ -235,14 +235,17 @@ pub fn advise(
             format!(
                 "--tolerance {}: {}",
                 l.num(tolerance),
-                l.pick("expected a finite number > 0", "esperado um número finito > 0")
+                l.pick(
+                    "expected a finite number > 0",
+                    "esperado um número finito > 0"
+                )
             )
         }));
     }
     let text = std::fs::read_to_string(scene)
         .map_err(|e| Failure::unreadable(("scene file", "o arquivo da cena"), scene, &e))?;
-    let spec = luz::trace::scene::SceneSpec::from_json(&text)
-        .map_err(|e| Failure::in_file(scene, e))?;
+    let spec =
+        luz::trace::scene::SceneSpec::from_json(&text).map_err(|e| Failure::in_file(scene, e))?;
     spec.build().map_err(|e| Failure::in_file(scene, e))?;
     let table = luz::study::advise::advise(&spec, tolerance, luz::study::repetitions(true));
     Ok(match format {

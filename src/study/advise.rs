@@ -42,12 +42,12 @@ pub fn advise(spec: &SceneSpec, tolerance: f64, reps: usize) -> Table {
     let centres: Vec<glam::DVec3> = spec
         .objects
         .iter()
-        .filter_map(|o| match o {
+        .map(|o| match o {
             ObjectSpec::Sphere { center, .. }
             | ObjectSpec::Torus { center, .. }
-            | ObjectSpec::Quadric { center, .. } => Some(*center),
-            ObjectSpec::Triangle { a, .. } => Some(*a),
-            ObjectSpec::Plane { point, .. } => Some(*point),
+            | ObjectSpec::Quadric { center, .. } => *center,
+            ObjectSpec::Triangle { a, .. } => *a,
+            ObjectSpec::Plane { point, .. } => *point,
         })
         .chain([eye])
         .collect();
@@ -58,11 +58,17 @@ pub fn advise(spec: &SceneSpec, tolerance: f64, reps: usize) -> Table {
                 radius,
                 material,
             } => {
-                let far = centres.iter().map(|c| (*c - *center).length()).fold(0.0, f64::max);
+                let far = centres
+                    .iter()
+                    .map(|c| (*c - *center).length())
+                    .fold(0.0, f64::max);
                 let ratio = far / radius;
                 // Rays start inside a transparent sphere: the chapter's reading (the near root,
                 // for an eye outside) is wrong there (the intersection study's case "inside").
-                let inside = spec.materials.get(material).is_some_and(|m| m.transparency > 0.0);
+                let inside = spec
+                    .materials
+                    .get(material)
+                    .is_some_and(|m| m.transparency > 0.0);
                 sphere_advice(&spheres, ratio, tolerance, inside).map_or_else(
                     || {
                         row(k, "sphere", *radius, ratio, "none measured", f64::NAN, f64::NAN,
@@ -82,15 +88,41 @@ pub fn advise(spec: &SceneSpec, tolerance: f64, reps: usize) -> Table {
                     .iter()
                     .position(|r| r[0] == Cell::Text("watertight".into()))
                     .map_or(f64::NAN, |i| ns[i]);
-                row(k, "triangle", size, f64::NAN, "watertight", 0.0, wt,
-                    "no cracks at shared edges and vertices; Möller–Trumbore lets up to 7 % through")
+                row(
+                    k,
+                    "triangle",
+                    size,
+                    f64::NAN,
+                    "watertight",
+                    0.0,
+                    wt,
+                    "no cracks at shared edges and vertices; Möller–Trumbore lets up to 7 % through",
+                )
             }
-            ObjectSpec::Plane { .. } => row(k, "plane", f64::NAN, f64::NAN, "plane", 0.0, f64::NAN,
-                "one division: t = n·(P₀ − Pₛ)/(n·d), exact to rounding"),
-            ObjectSpec::Quadric { q, .. } => row(k, "quadric", f64::NAN, f64::NAN,
-                if q.is_some() { "stable roots, in the quadric's own frame where it is rotated" } else { "stable roots" },
-                f64::NAN, f64::NAN,
-                "in the world frame t is lost within 10⁻⁶ rad of an asymptotic direction (luz study quadric)"),
+            ObjectSpec::Plane { .. } => row(
+                k,
+                "plane",
+                f64::NAN,
+                f64::NAN,
+                "plane",
+                0.0,
+                f64::NAN,
+                "one division: t = n·(P₀ − Pₛ)/(n·d), exact to rounding",
+            ),
+            ObjectSpec::Quadric { q, .. } => row(
+                k,
+                "quadric",
+                f64::NAN,
+                f64::NAN,
+                if q.is_some() {
+                    "stable roots, in the quadric's own frame where it is rotated"
+                } else {
+                    "stable roots"
+                },
+                f64::NAN,
+                f64::NAN,
+                "in the world frame t is lost within 10⁻⁶ rad of an asymptotic direction (luz study quadric)",
+            ),
             ObjectSpec::Torus { major, minor, .. } => {
                 let err = implicit.numbers("max_abs_error_t");
                 let ns = implicit.numbers("ns_per_test");
@@ -105,11 +137,27 @@ pub fn advise(spec: &SceneSpec, tolerance: f64, reps: usize) -> Table {
                             implicit.series_name(&implicit.rows[i], &["method"]),
                             implicit.numbers("tolerance")[i]
                         );
-                        row(k, "torus", *minor, major / minor, &name, err[i], ns[i],
-                            "cheapest root finder within the tolerance on the unit test surface, scaled by the minor radius")
+                        row(
+                            k,
+                            "torus",
+                            *minor,
+                            major / minor,
+                            &name,
+                            err[i],
+                            ns[i],
+                            "cheapest root finder within the tolerance on the unit test surface, scaled by the minor radius",
+                        )
                     }
-                    None => row(k, "torus", *minor, major / minor, "none measured", f64::NAN, f64::NAN,
-                        "no measured setting is within the tolerance"),
+                    None => row(
+                        k,
+                        "torus",
+                        *minor,
+                        major / minor,
+                        "none measured",
+                        f64::NAN,
+                        f64::NAN,
+                        "no measured setting is within the tolerance",
+                    ),
                 }
             }
         };
@@ -148,9 +196,17 @@ fn row(
 /// The cheapest sphere method whose error (and rim misses against the f64 ray) stays within
 /// `tolerance` at the smallest measured D/r at least `ratio`; not the chapter's when rays start
 /// inside the sphere.
-fn sphere_advice(t: &Table, ratio: f64, tolerance: f64, inside: bool) -> Option<(String, f64, f64)> {
+fn sphere_advice(
+    t: &Table,
+    ratio: f64,
+    tolerance: f64,
+    inside: bool,
+) -> Option<(String, f64, f64)> {
     let chapter = t.column("method")?;
-    let at = super::sphere::RATIOS.iter().copied().find(|r| *r >= ratio)?;
+    let at = super::sphere::RATIOS
+        .iter()
+        .copied()
+        .find(|r| *r >= ratio)?;
     let (r, e, rim, ns) = (
         t.numbers("distance_ratio"),
         t.numbers("max_error_over_r"),
@@ -161,5 +217,11 @@ fn sphere_advice(t: &Table, ratio: f64, tolerance: f64, inside: bool) -> Option<
         .filter(|&i| r[i] == at && e[i] <= tolerance && rim[i] == 0.0 && ns[i].is_finite())
         .filter(|&i| !(inside && t.rows[i][chapter] == Cell::Text("chapter".into())))
         .min_by(|a, b| ns[*a].total_cmp(&ns[*b]))
-        .map(|i| (t.series_name(&t.rows[i], &["method", "precision"]), e[i], ns[i]))
+        .map(|i| {
+            (
+                t.series_name(&t.rows[i], &["method", "precision"]),
+                e[i],
+                ns[i],
+            )
+        })
 }

@@ -199,12 +199,15 @@ fn draw<DB: DrawingBackend>(
                 let color = PALETTE[i % PALETTE.len()];
                 // A cost chart is a scatter: its points are settings, not a curve.
                 let width = if chart.pareto { 0 } else { 2 };
-                c.draw_series(LineSeries::new(pts.iter().copied(), color.stroke_width(width)))
-                    .map_err(e)?
-                    .label(name.as_str())
-                    .legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 16, y)], color.stroke_width(2))
-                    });
+                c.draw_series(LineSeries::new(
+                    pts.iter().copied(),
+                    color.stroke_width(width),
+                ))
+                .map_err(e)?
+                .label(name.as_str())
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 16, y)], color.stroke_width(2))
+                });
                 c.draw_series(pts.iter().map(|p| Circle::new(*p, 3, color.filled())))
                     .map_err(e)?;
             }
@@ -227,7 +230,7 @@ fn draw<DB: DrawingBackend>(
                 .map_err(e)?;
             }
             c.configure_series_labels()
-                .background_style(WHITE.mix(0.85))
+                .background_style(WHITE.mix(0.35))
                 .border_style(BLACK.mix(0.3))
                 .position(SeriesLabelPosition::UpperRight)
                 .draw()

@@ -79,35 +79,74 @@ pub fn study(reps: usize) -> Table {
     let rel = |f: f64| ((f - exact) / exact).abs();
     let few = reps.clamp(1, 5);
     for order in [1, 2, 4, 8] {
-        let (s, f) = seconds(reps, || patch_to_patch(&FLOOR, &CEILING, order).unwrap_or(f64::NAN));
-        t.push(vec!["form_factor".into(), "contour".into(), (order as f64).into(), rel(f).into(), s.into()]);
-        let (s, f) = seconds(reps, || quadrature(&FLOOR, &CEILING, order).unwrap_or(f64::NAN));
-        t.push(vec!["form_factor".into(), "quadrature".into(), (order as f64).into(), rel(f).into(), s.into()]);
+        let (s, f) = seconds(reps, || {
+            patch_to_patch(&FLOOR, &CEILING, order).unwrap_or(f64::NAN)
+        });
+        t.push(vec![
+            "form_factor".into(),
+            "contour".into(),
+            (order as f64).into(),
+            rel(f).into(),
+            s.into(),
+        ]);
+        let (s, f) = seconds(reps, || {
+            quadrature(&FLOOR, &CEILING, order).unwrap_or(f64::NAN)
+        });
+        t.push(vec![
+            "form_factor".into(),
+            "quadrature".into(),
+            (order as f64).into(),
+            rel(f).into(),
+            s.into(),
+        ]);
     }
     let centre = DVec3::new(0.5, 0.5, 0.0);
     for res in [8, 32, 128, 512] {
         let (s, f) = seconds(few, || centre_factor(res, false, centre));
-        t.push(vec!["form_factor".into(), "hemicube_centre".into(), (res as f64).into(), rel(f).into(), s.into()]);
+        t.push(vec![
+            "form_factor".into(),
+            "hemicube_centre".into(),
+            (res as f64).into(),
+            rel(f).into(),
+            s.into(),
+        ]);
     }
     for res in [8, 32, 128] {
         let (s, f) = seconds(few, || centre_factor(res, true, centre));
-        t.push(vec!["form_factor".into(), "hemisphere_centre".into(), (res as f64).into(), rel(f).into(), s.into()]);
+        t.push(vec![
+            "form_factor".into(),
+            "hemisphere_centre".into(),
+            (res as f64).into(),
+            rel(f).into(),
+            s.into(),
+        ]);
     }
     for k in [1, 2, 4, 8] {
         let (s, f) = seconds(few, || {
             let mut sum = 0.0;
             for i in 0..k {
                 for j in 0..k {
-                    let p = DVec3::new((i as f64 + 0.5) / k as f64, (j as f64 + 0.5) / k as f64, 0.0);
+                    let p = DVec3::new(
+                        (i as f64 + 0.5) / k as f64,
+                        (j as f64 + 0.5) / k as f64,
+                        0.0,
+                    );
                     sum += centre_factor(256, false, p);
                 }
             }
             sum / (k * k) as f64
         });
-        t.push(vec!["form_factor".into(), "hemicube_256_subdivided".into(), (k as f64).into(), rel(f).into(), s.into()]);
+        t.push(vec![
+            "form_factor".into(),
+            "hemicube_256_subdivided".into(),
+            (k as f64).into(),
+            rel(f).into(),
+            s.into(),
+        ]);
     }
     // The solvers on the unit cube with exact form factors.
-    let spec = RoomSpec::from_json(include_str!("../../exercises/rooms/unit-cube.json")).expect("shipped room");
+    let spec = RoomSpec::from_json(include_str!("../../exercises/rooms/unit-cube.json"))
+        .expect("shipped room");
     if let Ok(room) = spec.build()
         && let Ok(ff) = room.form_factors(FormFactorMethod::Exact { order: 4 })
     {
@@ -174,7 +213,9 @@ fn findings(t: &Table) -> Vec<String> {
         .iter()
         .map(|r| (t.series_name(r, &["part"]), t.series_name(r, &["method"])))
         .collect();
-    let ff: Vec<usize> = (0..rows.len()).filter(|&i| rows[i].0 == "form_factor").collect();
+    let ff: Vec<usize> = (0..rows.len())
+        .filter(|&i| rows[i].0 == "form_factor")
+        .collect();
     let mut out = Vec::new();
     if let Some(&i) = ff
         .iter()
@@ -205,7 +246,11 @@ fn findings(t: &Table) -> Vec<String> {
                 err[last],
                 param[last],
                 secs[last] * 1e3,
-                to_1e6.map_or("—".into(), |&i| format!("{} iterations, {:.2} ms", param[i], secs[i] * 1e3))
+                to_1e6.map_or("—".into(), |&i| format!(
+                    "{} iterations, {:.2} ms",
+                    param[i],
+                    secs[i] * 1e3
+                ))
             ));
         }
     }

@@ -20,8 +20,15 @@ pub const SEGMENTS: [usize; 5] = [8, 16, 32, 64, 128];
 const SIZE: usize = 128;
 
 fn camera() -> Camera {
-    Camera::new(DVec3::new(0.0, 0.0, 4.0), DVec3::ZERO, DVec3::Y, 40.0, SIZE, SIZE)
-        .expect("a valid camera")
+    Camera::new(
+        DVec3::new(0.0, 0.0, 4.0),
+        DVec3::ZERO,
+        DVec3::Y,
+        40.0,
+        SIZE,
+        SIZE,
+    )
+    .expect("a valid camera")
 }
 
 /// The local model at point p with normal n, seen from `eye`.
@@ -57,7 +64,11 @@ fn mesh(n: usize) -> Vec<[DVec3; 3]> {
     let at = |i: usize, j: usize| {
         let theta = std::f64::consts::PI * j as f64 / rows as f64;
         let phi = std::f64::consts::TAU * i as f64 / n as f64;
-        DVec3::new(theta.sin() * phi.cos(), theta.cos(), theta.sin() * phi.sin())
+        DVec3::new(
+            theta.sin() * phi.cos(),
+            theta.cos(),
+            theta.sin() * phi.sin(),
+        )
     };
     let mut tris = Vec::new();
     for j in 0..rows {
@@ -213,7 +224,12 @@ pub fn study(reps: usize) -> Table {
     t.findings = vec![
         format!(
             "inside the silhouette at 64 segments: flat {:.1e}, Gouraud {:.1e}, Phong {:.1e} rms (of a peak of 1); at 128: {:.1e}, {:.1e}, {:.1e} — flat falls like 1/n, Gouraud and Phong like 1/n², Phong about 8 times lower",
-            inner[at(0, 3)], inner[at(1, 3)], inner[at(2, 3)], inner[at(0, 4)], inner[at(1, 4)], inner[at(2, 4)]
+            inner[at(0, 3)],
+            inner[at(1, 3)],
+            inner[at(2, 3)],
+            inner[at(0, 4)],
+            inner[at(1, 4)],
+            inner[at(2, 4)]
         ),
         format!(
             "over the whole image the silhouette dominates from 64 segments on (rms {:.3} at 128 for all three): a pixel whose centre lies between the polygon and the circle is lit in one image and not in the other",
@@ -231,10 +247,12 @@ pub fn study(reps: usize) -> Table {
             ["flat", "Gouraud", "Phong"]
                 .iter()
                 .enumerate()
-                .map(|(k, name)| match (0..m).find(|&i| inner[at(k, i)] <= 1e-3) {
-                    Some(i) => format!("{name} at {} segments", SEGMENTS[i]),
-                    None => format!("{name} at none up to {}", SEGMENTS[m - 1]),
-                })
+                .map(
+                    |(k, name)| match (0..m).find(|&i| inner[at(k, i)] <= 1e-3) {
+                        Some(i) => format!("{name} at {} segments", SEGMENTS[i]),
+                        None => format!("{name} at none up to {}", SEGMENTS[m - 1]),
+                    }
+                )
                 .collect::<Vec<_>>()
                 .join(", ")
         ),

@@ -37,12 +37,42 @@ fn cube() -> Vec<Vec<DVec3>> {
         )
     };
     vec![
-        vec![c(false, false, false), c(true, false, false), c(true, true, false), c(false, true, false)],
-        vec![c(false, false, true), c(false, true, true), c(true, true, true), c(true, false, true)],
-        vec![c(false, false, false), c(false, true, false), c(false, true, true), c(false, false, true)],
-        vec![c(true, false, false), c(true, false, true), c(true, true, true), c(true, true, false)],
-        vec![c(false, true, false), c(true, true, false), c(true, true, true), c(false, true, true)],
-        vec![c(false, false, false), c(false, false, true), c(true, false, true), c(true, false, false)],
+        vec![
+            c(false, false, false),
+            c(true, false, false),
+            c(true, true, false),
+            c(false, true, false),
+        ],
+        vec![
+            c(false, false, true),
+            c(false, true, true),
+            c(true, true, true),
+            c(true, false, true),
+        ],
+        vec![
+            c(false, false, false),
+            c(false, true, false),
+            c(false, true, true),
+            c(false, false, true),
+        ],
+        vec![
+            c(true, false, false),
+            c(true, false, true),
+            c(true, true, true),
+            c(true, true, false),
+        ],
+        vec![
+            c(false, true, false),
+            c(true, true, false),
+            c(true, true, true),
+            c(false, true, true),
+        ],
+        vec![
+            c(false, false, false),
+            c(false, false, true),
+            c(true, false, true),
+            c(true, false, false),
+        ],
     ]
 }
 
@@ -66,8 +96,15 @@ fn floor() -> Vec<DVec3> {
 /// The floor points the eye sees (not hidden by the cube), and whether each is lit by a shadow
 /// ray.
 fn floor_points() -> Vec<(DVec3, bool)> {
-    let eye = Camera::new(DVec3::new(-1.0, 5.0, 6.0), DVec3::new(0.5, 0.0, 0.0), DVec3::Y, 55.0, 96, 96)
-        .expect("a valid camera");
+    let eye = Camera::new(
+        DVec3::new(-1.0, 5.0, 6.0),
+        DVec3::new(0.5, 0.0, 0.0),
+        DVec3::Y,
+        55.0,
+        96,
+        96,
+    )
+    .expect("a valid camera");
     let occluder = triangles(&cube());
     let light = light_position();
     let mut out = Vec::new();
@@ -99,8 +136,15 @@ fn floor_points() -> Vec<(DVec3, bool)> {
 }
 
 fn light_camera(resolution: usize) -> Camera {
-    Camera::new(light_position(), DVec3::new(0.0, 0.0, 0.0), DVec3::Y, 100.0, resolution, resolution)
-        .expect("a valid camera")
+    Camera::new(
+        light_position(),
+        DVec3::new(0.0, 0.0, 0.0),
+        DVec3::Y,
+        100.0,
+        resolution,
+        resolution,
+    )
+    .expect("a valid camera")
 }
 
 /// Runs the study (`reps` timed frames per setting, at most 5).
@@ -130,8 +174,18 @@ pub fn study(reps: usize) -> Table {
     scene.extend(triangles(&[floor()]));
     let n = points.len() as f64;
     let rates = |lit: &[bool]| {
-        let acne = points.iter().zip(lit).filter(|((_, r), m)| *r && !**m).count() as f64 / n;
-        let leak = points.iter().zip(lit).filter(|((_, r), m)| !*r && **m).count() as f64 / n;
+        let acne = points
+            .iter()
+            .zip(lit)
+            .filter(|((_, r), m)| *r && !**m)
+            .count() as f64
+            / n;
+        let leak = points
+            .iter()
+            .zip(lit)
+            .filter(|((_, r), m)| !*r && **m)
+            .count() as f64
+            / n;
         (acne, leak)
     };
     let time = |f: &mut dyn FnMut() -> Vec<bool>| {
@@ -147,7 +201,8 @@ pub fn study(reps: usize) -> Table {
     for &res in &RESOLUTIONS {
         for &bias in &BIASES {
             let (s, lit) = time(&mut || {
-                let map = ShadowMap::render(&light_camera(res), 0.1, 50.0, &scene).expect("valid map");
+                let map =
+                    ShadowMap::render(&light_camera(res), 0.1, 50.0, &scene).expect("valid map");
                 points.iter().map(|(p, _)| map.is_lit(*p, bias)).collect()
             });
             let (acne, leak) = rates(&lit);
@@ -169,7 +224,10 @@ pub fn study(reps: usize) -> Table {
             .filter_map(|q| ShadowVolume::new(light, q, 100.0).ok())
             .collect();
         let eye = DVec3::new(-1.0, 5.0, 6.0);
-        points.iter().map(|(p, _)| !in_shadow(&volumes, eye, *p)).collect()
+        points
+            .iter()
+            .map(|(p, _)| !in_shadow(&volumes, eye, *p))
+            .collect()
     });
     let (acne, leak) = rates(&lit);
     t.push(vec![
@@ -210,7 +268,9 @@ pub fn study(reps: usize) -> Table {
     let mis = t.numbers("misclassified_rate");
     let secs = t.numbers("seconds_per_frame");
     let b = BIASES.len();
-    let best = (0..RESOLUTIONS.len() * b).min_by(|x, y| mis[*x].total_cmp(&mis[*y])).unwrap_or(0);
+    let best = (0..RESOLUTIONS.len() * b)
+        .min_by(|x, y| mis[*x].total_cmp(&mis[*y]))
+        .unwrap_or(0);
     let v = RESOLUTIONS.len() * b;
     t.findings = vec![
         format!(
@@ -231,7 +291,8 @@ pub fn study(reps: usize) -> Table {
             100.0 * mis[v],
             secs[v] * 1e3
         ),
-        "no map meets 10⁻⁶ of the pixels: texels are finite; the volumes do, and cost no map".into(),
+        "no map meets 10⁻⁶ of the pixels: texels are finite; the volumes do, and cost no map"
+            .into(),
     ];
     t
 }

@@ -81,18 +81,33 @@ pub fn study(reps: usize) -> Table {
         }
         (median(&times).unwrap_or(0.0), last.expect("one frame"))
     };
-    let glass = scene(include_str!("../../exercises/scenes/glass-cube.json"), 128, 128, None);
+    let glass = scene(
+        include_str!("../../exercises/scenes/glass-cube.json"),
+        128,
+        128,
+        None,
+    );
     let reference = render(&glass, Some(16));
     for &d in &DEPTHS {
         let (s, img) = time(&mut || render(&glass, Some(d)));
-        t.push(vec!["depth".into(), (d as f64).into(), rms(&img, &reference).into(), s.into()]);
+        t.push(vec![
+            "depth".into(),
+            (d as f64).into(),
+            rms(&img, &reference).into(),
+            s.into(),
+        ]);
     }
     let room_json = include_str!("../../exercises/scenes/room-spot-area.json");
     let reference = render(&scene(room_json, 96, 72, Some(1024)), None);
     for &n in &SAMPLES {
         let spec = scene(room_json, 96, 72, Some(n));
         let (s, img) = time(&mut || render(&spec, None));
-        t.push(vec!["area_samples".into(), (n as f64).into(), rms(&img, &reference).into(), s.into()]);
+        t.push(vec![
+            "area_samples".into(),
+            (n as f64).into(),
+            rms(&img, &reference).into(),
+            s.into(),
+        ]);
     }
     t.charts.push(Chart {
         title: "glass cube: image error against the ray tree's depth",
