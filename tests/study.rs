@@ -106,3 +106,94 @@ fn cli_rejects_bad_counts() {
     assert!(a.get_output().stdout.is_empty());
     assert!(String::from_utf8_lossy(&a.get_output().stderr).contains("--batch"));
 }
+
+fn luz_study(args: &[&str]) -> assert_cmd::assert::Assert {
+    Command::cargo_bin("luz")
+        .unwrap()
+        .env("LANG", "C")
+        .arg("study")
+        .args(args)
+        .assert()
+}
+
+#[test]
+fn a_family_prints_its_table_as_csv_and_draws_its_chart() {
+    let dir = std::env::temp_dir().join(format!("luz-study-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let chart = dir.join("fresnel.svg");
+    let out = luz_study(&[
+        "fresnel",
+        "--quick",
+        "--format",
+        "csv",
+        "--chart",
+        chart.to_str().unwrap(),
+    ])
+    .success()
+    .get_output()
+    .stdout
+    .clone();
+    let csv = String::from_utf8(out).unwrap();
+    assert!(csv.starts_with("method,index_ratio,max_abs_error_R,max_rel_error_T,ns_per_call\n"));
+    assert_eq!(csv.lines().count(), 1 + 21);
+    let svg = std::fs::read_to_string(&chart).unwrap();
+    assert!(svg.starts_with("<svg") && svg.contains("schlick"));
+    // A chart is SVG only.
+    luz_study(&[
+        "fresnel",
+        "--quick",
+        "--chart",
+        dir.join("x.png").to_str().unwrap(),
+    ])
+    .code(2);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn study_all_writes_a_table_and_a_chart_per_family() {
+    let dir = std::env::temp_dir().join(format!("luz-study-all-{}", std::process::id()));
+    luz_study(&["all", "--quick", "--out", dir.to_str().unwrap()]).success();
+    for f in luz::study::FAMILIES {
+        assert!(dir.join(format!("{}.csv", f.name)).exists(), "{}", f.name);
+        assert!(dir.join(format!("{}.svg", f.name)).exists(), "{}", f.name);
+    }
+    assert_eq!(luz::study::FAMILIES.len(), 10);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn advise_answers_for_every_shipped_scene() {
+    for scene in ["four-spheres", "glass-cube", "quadrics", "room-spot-area"] {
+        let path = format!(
+            "{}/exercises/scenes/{scene}.json",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        let out = luz_study(&["advise", &path, "--format", "csv"])
+            .success()
+            .get_output()
+            .stdout
+            .clone();
+        let csv = String::from_utf8(out).unwrap();
+        assert!(csv.lines().count() > 1, "{scene}");
+        assert!(!csv.contains("none measured"), "{scene}: {csv}");
+    }
+    // The glass sphere of four-spheres (transparent: rays start inside) is never given the
+    // chapter's formula.
+    let path = format!(
+        "{}/exercises/scenes/four-spheres.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let out = luz_study(&["advise", &path, "--format", "csv"])
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let glass = String::from_utf8(out)
+        .unwrap()
+        .lines()
+        .nth(2)
+        .unwrap()
+        .to_string();
+    assert!(!glass.contains("chapter"), "{glass}");
+    luz_study(&["advise", &path, "--tolerance", "0"]).code(2);
+}

@@ -337,6 +337,39 @@ impl Quadric {
         }
     }
 
+    /// The coefficients a, b, c of a t² + 2b t + c along the ray, without solving (the t-only
+    /// study times the solvers on these).
+    ///
+    /// ```
+    /// use luz::intersect::{quadric::Quadric, Ray};
+    /// use glam::DVec3;
+    /// let s = Quadric::sphere(DVec3::ZERO, 1.0)?;
+    /// assert_eq!(s.coefficients(&Ray::new(DVec3::new(0.0, 0.0, -3.0), DVec3::Z)?), [1.0, -3.0, 8.0]);
+    /// # Ok::<(), luz::Error>(())
+    /// ```
+    #[must_use]
+    pub fn coefficients(&self, ray: &Ray) -> [f64; 3] {
+        let p = ray.origin.extend(1.0);
+        let d = ray.direction.extend(0.0);
+        let qd = self.q * d;
+        [d.dot(qd), p.dot(qd), p.dot(self.q * p)]
+    }
+
+    /// The nearest root t > t_min alone (no hit record, no allocation): the cheap test.
+    ///
+    /// ```
+    /// use luz::intersect::{quadric::Quadric, Ray};
+    /// use glam::DVec3;
+    /// let s = Quadric::sphere(DVec3::ZERO, 1.0)?;
+    /// assert_eq!(s.nearest_t(&Ray::new(DVec3::new(0.0, 0.0, -3.0), DVec3::Z)?, 0.0), Some(2.0));
+    /// # Ok::<(), luz::Error>(())
+    /// ```
+    #[must_use]
+    pub fn nearest_t(&self, ray: &Ray, t_min: f64) -> Option<f64> {
+        let (_, roots, count, _) = self.solve(ray);
+        roots[..count].iter().copied().find(|&t| t > t_min)
+    }
+
     /// The nearest hit with t in (t_min, t_max) whose point lies in `bounds` (a box given by its
     /// min and max corners), if any. Pass `f64::INFINITY` and `None` for no clipping. The normal
     /// is the gradient, turned to face the ray.
@@ -427,6 +460,18 @@ impl FramedQuadric {
             self.to_local.transform_vector3(ray.direction),
         )
         .ok()
+    }
+
+    /// The nearest root t > t_min alone, solved in the local frame (the cheap test).
+    #[must_use]
+    pub fn nearest_t(&self, ray: &Ray, t_min: f64) -> Option<f64> {
+        self.local.nearest_t(&self.local_ray(ray)?, t_min)
+    }
+
+    /// The coefficients a, b, c along the ray in the local frame.
+    #[must_use]
+    pub fn coefficients(&self, ray: &Ray) -> Option<[f64; 3]> {
+        Some(self.local.coefficients(&self.local_ray(ray)?))
     }
 
     /// The roots along the ray, solved in the local frame (see [`Quadric::roots`]).

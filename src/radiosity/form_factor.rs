@@ -46,6 +46,23 @@ pub fn parallel_rectangles(a: f64, b: f64, c: f64) -> Result<f64> {
             - 2.0 * x2 * y2 * (x2 + y2) / 15.0;
         return Ok(x * y / PI * g);
     }
+    parallel_rectangles_closed_form(a, b, c)
+}
+
+/// Howell's closed form C-11 exactly as printed (see [`parallel_rectangles`]), with no series
+/// for small patches: its bracket cancels there (exactly 0 at a = b = 10⁻⁴ c). Kept to be
+/// compared (`luz study radiosity`); use [`parallel_rectangles`]. Errors: a, b, c not > 0.
+///
+/// ```
+/// use luz::radiosity::form_factor::parallel_rectangles_closed_form;
+/// assert!((parallel_rectangles_closed_form(1.0, 1.0, 1.0)? - 0.19982489569838738).abs() < 1e-15);
+/// assert_eq!(parallel_rectangles_closed_form(1e-4, 1e-4, 1.0)?, 0.0); // all digits cancelled
+/// # Ok::<(), luz::Error>(())
+/// ```
+pub fn parallel_rectangles_closed_form(a: f64, b: f64, c: f64) -> Result<f64> {
+    let c = positive("c", c)?;
+    let (x, y) = (positive("a", a)? / c, positive("b", b)? / c);
+    let (x2, y2) = (x * x, y * y);
     let (sx, sy) = ((1.0 + x2).sqrt(), (1.0 + y2).sqrt());
     Ok(2.0 / (PI * x * y)
         * (0.5 * ((1.0 + x2) * (1.0 + y2) / (1.0 + x2 + y2)).ln()

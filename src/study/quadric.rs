@@ -85,6 +85,7 @@ pub fn study(reps: usize) -> Table {
             accuracy("angle_to_axis"),
             accuracy("relative_error_t"),
             timing("ns_per_test"),
+            timing("ns_hit_record"),
         ],
     );
     let local = Quadric::cylinder(DVec3::ZERO, 1.0).expect("unit cylinder");
@@ -105,31 +106,42 @@ pub fn study(reps: usize) -> Table {
         })
         .collect();
     let (rays, world_ref, framed_ref) = (&rays, &world, &framed);
+    // The t-only tests, then the stable ones with the hit record (point and normal).
     let mut wn = || {
         for r in rays {
-            black_box(naive_ahead(world_ref.roots(black_box(r)).coefficients));
+            black_box(naive_ahead(world_ref.coefficients(black_box(r))));
         }
     };
     let mut ws = || {
         for r in rays {
-            black_box(world_ref.intersect(black_box(r), 0.0, f64::INFINITY, None));
+            black_box(world_ref.nearest_t(black_box(r), 0.0));
         }
     };
     let mut ln = || {
         for r in rays {
-            black_box(
-                framed_ref
-                    .roots(black_box(r))
-                    .map(|q| naive_ahead(q.coefficients)),
-            );
+            black_box(framed_ref.coefficients(black_box(r)).and_then(naive_ahead));
         }
     };
     let mut ls = || {
         for r in rays {
+            black_box(framed_ref.nearest_t(black_box(r), 0.0));
+        }
+    };
+    let mut wh = || {
+        for r in rays {
+            black_box(world_ref.intersect(black_box(r), 0.0, f64::INFINITY, None));
+        }
+    };
+    let mut lh = || {
+        for r in rays {
             black_box(framed_ref.intersect(black_box(r), 0.0, f64::INFINITY));
         }
     };
-    let ns = interleaved_ns_per_call(rays.len(), reps, &mut [&mut wn, &mut ws, &mut ln, &mut ls]);
+    let ns = interleaved_ns_per_call(
+        rays.len(),
+        reps,
+        &mut [&mut wn, &mut ws, &mut ln, &mut ls, &mut wh, &mut lh],
+    );
     let methods = [
         ("textbook", "world"),
         ("stable", "world"),
@@ -143,10 +155,15 @@ pub fn study(reps: usize) -> Table {
             let ray = Ray::new(rotate.transform_point3(o_l), rotate.transform_vector3(d_l))
                 .expect("unit");
             let found = match k {
-                0 => naive_ahead(world.roots(&ray).coefficients),
-                1 => world.intersect(&ray, 0.0, f64::INFINITY, None).map(|h| h.t),
-                2 => framed.roots(&ray).and_then(|q| naive_ahead(q.coefficients)),
-                _ => framed.intersect(&ray, 0.0, f64::INFINITY).map(|h| h.t),
+                0 => naive_ahead(world.coefficients(&ray)),
+                1 => world.nearest_t(&ray, 0.0),
+                2 => framed.coefficients(&ray).and_then(naive_ahead),
+                _ => framed.nearest_t(&ray, 0.0),
+            };
+            let record = match k {
+                1 => ns[4],
+                3 => ns[5],
+                _ => f64::NAN,
             };
             t.push(vec![
                 (*method).into(),
@@ -154,6 +171,7 @@ pub fn study(reps: usize) -> Table {
                 eps.into(),
                 relative(found, reference(ray.origin, ray.direction)).into(),
                 ns[k].into(),
+                record.into(),
             ]);
         }
     }
@@ -193,7 +211,7 @@ pub fn study(reps: usize) -> Table {
         .enumerate()
         .map(|(k, (method, frame))| {
             format!(
-                "{method} roots, {frame} frame: {:.1} ns per test; error above 10⁻⁶ {}; at ε = 10⁻⁸ the error is {:.1e}",
+                "{method} roots, {frame} frame: {:.1} ns per test (t only); error above 10⁻⁶ {}; at ε = 10⁻⁸ the error is {:.1e}",
                 ns[k],
                 first_fail(k),
                 err[k * m + 7]
@@ -207,7 +225,7 @@ pub fn study(reps: usize) -> Table {
         t.findings.insert(
             0,
             format!(
-                "fastest meeting 10⁻⁶ down to the smallest angle: {} roots in the {} frame, {:.1} ns per test, down to ε = {:e}; below that the world ray's own rounding (10⁻¹⁶ in a unit direction) is a relative error of 10⁻¹⁶/ε in the angle, which no frame recovers",
+                "fastest meeting 10⁻⁶ down to the smallest angle: {} roots in the {} frame, {:.1} ns per test (t only), down to ε = {:e}; below that the world ray's own rounding (10⁻¹⁶ in a unit direction) is a relative error of 10⁻¹⁶/ε in the angle, which no frame recovers",
                 methods[k].0,
                 methods[k].1,
                 ns[k],

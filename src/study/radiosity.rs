@@ -12,7 +12,9 @@
 
 use super::median;
 use super::table::{Chart, Table, accuracy, label, timing};
-use crate::radiosity::form_factor::{parallel_rectangles, patch_to_patch, quadrature};
+use crate::radiosity::form_factor::{
+    parallel_rectangles, parallel_rectangles_closed_form, patch_to_patch, quadrature,
+};
 use crate::radiosity::hemicube::{Hemicube, hemisphere_form_factors};
 use crate::radiosity::solve::SolveOptions;
 use crate::radiosity::{FormFactorMethod, RoomSpec, Solver};
@@ -144,6 +146,33 @@ pub fn study(reps: usize) -> Table {
             s.into(),
         ]);
     }
+    // The closed form for small patches: F for squares of side X at distance 1, against mpmath
+    // at 60 digits (the closed form evaluated at 60 digits; tests/reference/form_factors.py's
+    // formula): the formula as printed cancels, the series below X = 0.03 does not.
+    for (x, reference) in [
+        (1e-4, 3.183_098_840_617_247_8e-9),
+        (1e-3, 3.183_096_739_773_802_6e-7),
+        (1e-2, 3.182_886_673_282_919_6e-5),
+        (0.5, 0.068_589_588_818_552_45),
+        (1.0, 0.199_824_895_698_387_38),
+    ] {
+        for (name, f) in [
+            (
+                "closed_form_as_printed",
+                parallel_rectangles_closed_form(x, x, 1.0),
+            ),
+            ("closed_form_with_series", parallel_rectangles(x, x, 1.0)),
+        ] {
+            let f = f.unwrap_or(f64::NAN);
+            t.push(vec![
+                "small_patches".into(),
+                name.into(),
+                x.into(),
+                ((f - reference) / reference).abs().into(),
+                f64::NAN.into(),
+            ]);
+        }
+    }
     // The solvers on the unit cube with exact form factors.
     let spec = RoomSpec::from_json(include_str!("../../exercises/rooms/unit-cube.json"))
         .expect("shipped room");
@@ -187,6 +216,18 @@ pub fn study(reps: usize) -> Table {
         floors: vec![("10⁻⁶".into(), 1e-6)],
         worst_per_series: false,
         only: Some(("part", "form_factor")),
+    });
+    t.charts.push(Chart {
+        title: "F of two squares of side X at distance 1: the closed form and its series",
+        x: "parameter",
+        y: "relative_error",
+        series: &["method"],
+        log_x: true,
+        log_y: true,
+        pareto: false,
+        floors: vec![("10⁻⁶".into(), 1e-6)],
+        worst_per_series: false,
+        only: Some(("part", "small_patches")),
     });
     t.charts.push(Chart {
         title: "solvers on the unit cube: residual against time",
