@@ -13,6 +13,7 @@
 //! surface and skip it by passing a small `t_min` (or, better, an origin offset along the
 //! normal).
 
+pub mod bvh;
 pub mod implicit;
 pub mod plane;
 pub mod quadric;

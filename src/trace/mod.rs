@@ -281,11 +281,30 @@ impl Scene {
     }
 
     fn nearest(&self, ray: &Ray) -> Option<SurfaceHit> {
+        let index = &self.index;
         let mut best: Option<(f64, usize)> = None;
-        for k in 0..self.objects.len() {
+        for &k in &index.unbounded {
             let t_max = best.map_or(f64::INFINITY, |b| b.0);
             if let Some(t) = self.hit_t(k, ray, 0.0, t_max) {
                 best = Some((t, k));
+            }
+        }
+        match &index.bvh {
+            Some(bvh) => {
+                let t_max = best.map_or(f64::INFINITY, |b| b.0);
+                if let Some((t, i)) =
+                    bvh.nearest(ray, t_max, |i, limit| self.hit_t(index.bounded[i], ray, 0.0, limit))
+                {
+                    best = Some((t, index.bounded[i]));
+                }
+            }
+            None => {
+                for &k in &index.bounded {
+                    let t_max = best.map_or(f64::INFINITY, |b| b.0);
+                    if let Some(t) = self.hit_t(k, ray, 0.0, t_max) {
+                        best = Some((t, k));
+                    }
+                }
             }
         }
         let (_, k) = best?;
@@ -297,12 +316,24 @@ impl Scene {
     /// (they let light through without bending it: a simplification of Whitted's model).
     fn transmission(&self, ray: &Ray, t_max: f64) -> f64 {
         let mut through = 1.0;
-        for k in 0..self.objects.len() {
+        // Multiplies in object k's transparency if the ray meets it; false once it is opaque.
+        let mut pass = |k: usize| {
             if self.hit_t(k, ray, 0.0, t_max).is_some() {
-                let m = &self.materials[self.objects[k].material];
-                through *= m.transparency;
-                if through == 0.0 {
-                    return 0.0;
+                through *= self.materials[self.objects[k].material].transparency;
+            }
+            through != 0.0
+        };
+        let index = &self.index;
+        if !index.unbounded.iter().all(|&k| pass(k)) {
+            return 0.0;
+        }
+        match &index.bvh {
+            Some(bvh) => bvh.for_each_along(ray, t_max, |i| pass(index.bounded[i])),
+            None => {
+                for &k in &index.bounded {
+                    if !pass(k) {
+                        break;
+                    }
                 }
             }
         }

@@ -30,6 +30,7 @@
 
 use crate::camera::Camera;
 use crate::error::{Error, Result};
+use crate::intersect::bvh::{Aabb, Bvh};
 use crate::intersect::quadric::Quadric;
 use crate::intersect::sphere::Sphere;
 use crate::light::{AreaLight, AreaShape, Attenuation, DistantLight, PointLight, SpotLight};
@@ -367,6 +368,97 @@ pub struct Scene {
     pub lights: Vec<TraceLight>,
     /// Objects.
     pub objects: Vec<Object>,
+    /// How rays find the objects: a flat list, or a BVH over the bounded ones.
+    pub(crate) index: ObjectIndex,
+}
+
+/// The objects a ray must test: the unbounded ones (planes, unclipped quadrics) always, the
+/// bounded ones through a BVH when there are enough of them for it to pay
+/// ([`BVH_FROM`]), else in a flat list.
+#[derive(Debug, Clone)]
+pub(crate) struct ObjectIndex {
+    /// Objects with no finite box, tested by every ray.
+    pub(crate) unbounded: Vec<usize>,
+    /// Objects with a box, in the BVH's index order.
+    pub(crate) bounded: Vec<usize>,
+    /// The hierarchy over `bounded`, or `None`: test them all.
+    pub(crate) bvh: Option<Bvh>,
+}
+
+/// The number of bounded objects from which the BVH pays (measured: `luz study bvh`, see the
+/// book's tracer chapter).
+pub const BVH_FROM: usize = 8;
+
+/// The box of a shape, or `None` when it is unbounded.
+fn bounds(shape: &Shape) -> Option<Aabb> {
+    let b = match shape {
+        Shape::Sphere(s) => {
+            let r = DVec3::splat(s.radius());
+            Aabb {
+                lo: s.center() - r,
+                hi: s.center() + r,
+            }
+        }
+        Shape::Triangle([a, b, c]) => Aabb {
+            lo: a.min(*b).min(*c),
+            hi: a.max(*b).max(*c),
+        },
+        Shape::Torus(c, big, small) => {
+            let e = DVec3::new(big + small, big + small, *small);
+            Aabb {
+                lo: *c - e,
+                hi: *c + e,
+            }
+        }
+        Shape::Quadric(_, Some((lo, hi))) => Aabb { lo: *lo, hi: *hi },
+        Shape::Plane { .. } | Shape::Quadric(_, None) => return None,
+    };
+    // A little slack so that a box never clips its own surface by rounding.
+    let pad = DVec3::splat(1e-9 * (1.0 + b.lo.abs().max(b.hi.abs()).max_element()));
+    Some(Aabb {
+        lo: b.lo - pad,
+        hi: b.hi + pad,
+    })
+}
+
+impl ObjectIndex {
+    /// The index of `objects`: a BVH when at least `bvh_from` of them are bounded.
+    pub(crate) fn new(objects: &[Object], bvh_from: usize) -> Self {
+        let mut unbounded = Vec::new();
+        let mut bounded = Vec::new();
+        let mut boxes = Vec::new();
+        for (k, o) in objects.iter().enumerate() {
+            match bounds(&o.shape) {
+                Some(b) => {
+                    bounded.push(k);
+                    boxes.push(b);
+                }
+                None => unbounded.push(k),
+            }
+        }
+        let bvh = (bounded.len() >= bvh_from).then(|| Bvh::build(&boxes));
+        Self {
+            unbounded,
+            bounded,
+            bvh,
+        }
+    }
+}
+
+impl Scene {
+    /// The same scene with a BVH from `bvh_from` bounded objects on (`usize::MAX`: never), for
+    /// measuring where the hierarchy pays.
+    #[must_use]
+    pub fn with_bvh_from(mut self, bvh_from: usize) -> Self {
+        self.index = ObjectIndex::new(&self.objects, bvh_from);
+        self
+    }
+
+    /// Whether the scene's bounded objects are searched through a BVH.
+    #[must_use]
+    pub fn uses_bvh(&self) -> bool {
+        self.index.bvh.is_some()
+    }
 }
 
 fn invalid(location: String, problem: Texts) -> Error {
@@ -831,6 +923,7 @@ impl SceneSpec {
             max_depth: self.max_depth,
             materials,
             lights,
+            index: ObjectIndex::new(&objects, BVH_FROM),
             objects,
         })
     }
