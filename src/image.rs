@@ -131,9 +131,10 @@ impl Image {
     /// # Ok::<(), luz::Error>(())
     /// ```
     pub fn to_rgb8(&self, exposure: f64) -> Vec<u8> {
+        let map = ToneMap::new(exposure);
         self.pixels
             .iter()
-            .flat_map(|p| p.map(|v| tone_map(v, exposure)))
+            .flat_map(|p| p.map(|v| map.apply(v)))
             .collect()
     }
 
@@ -146,20 +147,7 @@ impl Image {
     /// # Ok::<(), luz::Error>(())
     /// ```
     pub fn encode_png(&self, exposure: f64) -> Result<Vec<u8>> {
-        let mut out = Vec::new();
-        {
-            let mut enc = png::Encoder::new(&mut out, self.width as u32, self.height as u32);
-            enc.set_color(png::ColorType::Rgb);
-            enc.set_depth(png::BitDepth::Eight);
-            enc.set_compression(png::Compression::Fast);
-            let failed = |_| Error::Degenerate {
-                what: "the PNG encoder failed",
-            };
-            let mut w = enc.write_header().map_err(failed)?;
-            w.write_image_data(&self.to_rgb8(exposure))
-                .map_err(failed)?;
-        }
-        Ok(out)
+        encode_png_rgb8(self.width, self.height, &self.to_rgb8(exposure))
     }
 
     /// The image encoded as a binary PPM (P6) file, in memory.
@@ -172,9 +160,95 @@ impl Image {
     /// # Ok::<(), luz::Error>(())
     /// ```
     pub fn encode_ppm(&self, exposure: f64) -> Vec<u8> {
-        let mut out = format!("P6\n{} {}\n255\n", self.width, self.height).into_bytes();
-        out.extend(self.to_rgb8(exposure));
-        out
+        encode_ppm_rgb8(self.width, self.height, &self.to_rgb8(exposure))
+    }
+}
+
+/// 8-bit RGB pixels (row by row, 3 bytes each) encoded as a PNG file, in memory.
+/// Precondition: `rgb.len() == 3 · width · height`.
+///
+/// ```
+/// let png = luz::image::encode_png_rgb8(1, 1, &[255, 0, 0])?;
+/// assert_eq!(&png[1..4], b"PNG");
+/// # Ok::<(), luz::Error>(())
+/// ```
+pub fn encode_png_rgb8(width: usize, height: usize, rgb: &[u8]) -> Result<Vec<u8>> {
+    let mut out = Vec::new();
+    {
+        let mut enc = png::Encoder::new(&mut out, width as u32, height as u32);
+        enc.set_color(png::ColorType::Rgb);
+        enc.set_depth(png::BitDepth::Eight);
+        enc.set_compression(png::Compression::Fast);
+        let failed = |_| Error::Degenerate {
+            what: "the PNG encoder failed",
+        };
+        let mut w = enc.write_header().map_err(failed)?;
+        w.write_image_data(rgb).map_err(failed)?;
+    }
+    Ok(out)
+}
+
+/// 8-bit RGB pixels encoded as a binary PPM (P6) file, in memory.
+///
+/// ```
+/// assert_eq!(luz::image::encode_ppm_rgb8(1, 1, &[1, 2, 3]), b"P6\n1 1\n255\n\x01\x02\x03");
+/// ```
+#[must_use]
+pub fn encode_ppm_rgb8(width: usize, height: usize, rgb: &[u8]) -> Vec<u8> {
+    let mut out = format!("P6\n{width} {height}\n255\n").into_bytes();
+    out.extend_from_slice(rgb);
+    out
+}
+
+/// [`tone_map`] at one exposure, without a power per channel: the 255 thresholds
+/// ((L − ½)/255)^2.2 between display levels, found by binary search, and the exact formula only
+/// for a value within 10⁻⁹ of a threshold — so the result is [`tone_map`]'s, bit for bit.
+#[derive(Debug, Clone)]
+pub struct ToneMap {
+    exposure: f64,
+    /// thresholds[L − 1]: the smallest exposed value shown as level L (L = 1..=255).
+    thresholds: [f64; 255],
+}
+
+impl ToneMap {
+    /// The map at `exposure`.
+    ///
+    /// ```
+    /// use luz::image::{ToneMap, tone_map};
+    /// let m = ToneMap::new(1.3);
+    /// for k in 0..=10_000 {
+    ///     let v = k as f64 / 7_000.0;
+    ///     assert_eq!(m.apply(v), tone_map(v, 1.3));
+    /// }
+    /// ```
+    #[must_use]
+    pub fn new(exposure: f64) -> Self {
+        let mut thresholds = [0.0; 255];
+        for (i, t) in thresholds.iter_mut().enumerate() {
+            *t = ((i as f64 + 0.5) / 255.0).powf(2.2);
+        }
+        Self {
+            exposure,
+            thresholds,
+        }
+    }
+
+    /// The display level of a linear value.
+    #[must_use]
+    #[inline]
+    pub fn apply(&self, value: f64) -> u8 {
+        let v = value * self.exposure;
+        if v.is_nan() || v <= 0.0 {
+            return 0;
+        }
+        let v = v.min(1.0);
+        let level = self.thresholds.partition_point(|t| *t <= v);
+        // Near a threshold the two roundings may disagree in the last bit: decide exactly.
+        let near = |i: usize| (v - self.thresholds[i]).abs() <= 1e-9 * v;
+        if (level > 0 && near(level - 1)) || (level < 255 && near(level)) {
+            return tone_map(value, self.exposure);
+        }
+        level as u8
     }
 }
 

@@ -121,6 +121,14 @@ impl ImageFormat {
             ImageFormat::Ppm => image.encode_ppm(exposure),
         })
     }
+
+    /// 8-bit RGB pixels encoded in this format.
+    pub fn encode_rgb8(self, width: usize, height: usize, rgb: &[u8]) -> Result<Vec<u8>, Failure> {
+        Ok(match self {
+            ImageFormat::Png => luz::image::encode_png_rgb8(width, height, rgb)?,
+            ImageFormat::Ppm => luz::image::encode_ppm_rgb8(width, height, rgb),
+        })
+    }
 }
 
 /// Writes `bytes` to `path` atomically: to a temporary file beside it, then renamed over it, so

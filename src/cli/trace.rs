@@ -122,10 +122,12 @@ pub fn run(a: &Args) -> Result<String, Failure> {
             )
         })?;
     let start = Instant::now();
-    let (image, counts) = pool.install(|| scene.render(&opts, &|_| bar.inc(1)))?;
+    let (rgb, counts) = pool.install(|| scene.render_rgb8(&opts, &|_| bar.inc(1), 1.0))?;
     let seconds = start.elapsed().as_secs_f64();
     bar.finish_and_clear();
-    write_atomically(output, &image_format.encode(&image, 1.0)?)?;
+    let (width, height) = (scene.camera.width, scene.camera.height);
+    write_atomically(output, &image_format.encode_rgb8(width, height, &rgb)?)?;
+    drop(rgb);
     if a.stats {
         let total = counts.total();
         let l = a.lang;
@@ -163,8 +165,8 @@ pub fn run(a: &Args) -> Result<String, Failure> {
         ] = words;
         return Ok(format!(
             "{} × {} pixels, {} {per_pixel}, {} thread(s): {} s\n{rays}: {} {primary}, {} {shadow}, {} {reflected}, {} {refracted}, {total} {in_all}\n{} {rate}\n",
-            image.width(),
-            image.height(),
+            width,
+            height,
             a.samples * a.samples,
             pool.current_num_threads(),
             l.num(seconds),

@@ -16,6 +16,31 @@ use std::time::Instant;
 pub const DEPTHS: [usize; 9] = [0, 1, 2, 3, 4, 5, 6, 7, 8];
 /// The area light's shadow samples of the sweep.
 pub const SAMPLES: [usize; 5] = [1, 4, 16, 64, 256];
+/// The object counts of the scale sweep (the flat list up to 1024).
+pub const COUNTS: [usize; 11] = [2, 4, 8, 16, 32, 64, 128, 1024, 4096, 10_000, 100_000];
+
+/// N random spheres of radius 0.6 in a cube of side 6∛N, a mirror-ish material, a distant
+/// light, seen from 3.5 sides away, 64 × 48 pixels, depth 2 (a SplitMix64 stream: the same
+/// scene on every machine).
+fn random_spheres(n: usize) -> SceneSpec {
+    let mut rng = crate::rng::SplitMix64(n as u64);
+    let side = (n as f64).cbrt() * 3.0;
+    let objects: Vec<serde_json::Value> = (0..n)
+        .map(|_| {
+            let mut c = || side * (2.0 * rng.next_unit() - 1.0);
+            serde_json::json!({ "type": "sphere", "center": [c(), c(), c()], "radius": 0.6, "material": "m" })
+        })
+        .collect();
+    let v = serde_json::json!({
+        "camera": { "position": [0.0, 0.0, side * 3.5], "look_at": [0, 0, 0], "up": [0, 1, 0],
+                    "vfov": 40, "width": 64, "height": 48 },
+        "background": 0.1, "max_depth": 2,
+        "materials": { "m": { "color": [0.8, 0.6, 0.4], "kd": 0.8, "ks": 0.2, "mirror": 0.2 } },
+        "lights": [ { "type": "distant", "direction": [-1, -1, -1], "intensity": 1 } ],
+        "objects": objects
+    });
+    SceneSpec::from_json(&v.to_string()).expect("a valid scene")
+}
 
 fn scene(json: &str, width: usize, height: usize, light_samples: Option<usize>) -> SceneSpec {
     let mut v: serde_json::Value = serde_json::from_str(json).expect("a shipped scene");
@@ -109,6 +134,22 @@ pub fn study(reps: usize) -> Table {
             s.into(),
         ]);
     }
+    // Scale: the BVH against the flat list, and where it starts to pay.
+    for &n in &COUNTS {
+        let scene = random_spheres(n).build().expect("a valid scene");
+        let opts = RenderOptions::default();
+        let frame = |s: &crate::trace::scene::Scene| s.render(&opts, &|_| {}).expect("renders").0;
+        let bvh = scene.clone().with_bvh_from(0);
+        let (s_bvh, img_bvh) = time(&mut || frame(&bvh));
+        if n <= 1024 {
+            let flat = scene.with_bvh_from(usize::MAX);
+            let (s_flat, img_flat) = time(&mut || frame(&flat));
+            t.push(vec!["objects_flat".into(), (n as f64).into(), 0.0.into(), s_flat.into()]);
+            t.push(vec!["objects_bvh".into(), (n as f64).into(), rms(&img_bvh, &img_flat).into(), s_bvh.into()]);
+        } else {
+            t.push(vec!["objects_bvh".into(), (n as f64).into(), f64::NAN.into(), s_bvh.into()]);
+        }
+    }
     t.charts.push(Chart {
         title: "glass cube: image error against the ray tree's depth",
         x: "setting",
@@ -133,6 +174,18 @@ pub fn study(reps: usize) -> Table {
         worst_per_series: false,
         only: Some(("sweep", "area_samples")),
     });
+    t.charts.push(Chart {
+        title: "random spheres: time per frame against the number of objects",
+        x: "setting",
+        y: "seconds_per_frame",
+        series: &["sweep"],
+        log_x: true,
+        log_y: true,
+        pareto: false,
+        floors: vec![],
+        worst_per_series: false,
+        only: None,
+    });
     let err = t.numbers("rms_error");
     let secs = t.numbers("seconds_per_frame");
     let d = DEPTHS.len();
@@ -150,6 +203,32 @@ pub fn study(reps: usize) -> Table {
             err[d], err[d + 2], err[d + 4], secs[d + 2] * 1e3
         ),
         "10⁻⁶ is not a meaningful target for an 8-bit image: 10⁻³ (a quarter of a grey level) is used here".into(),
+        scale_finding(&t),
     ];
     t
+}
+
+/// Where the BVH starts to pay, and how its cost grows.
+fn scale_finding(t: &Table) -> String {
+    let sweep: Vec<String> = t.rows.iter().map(|r| t.series_name(r, &["sweep"])).collect();
+    let n = t.numbers("setting");
+    let s = t.numbers("seconds_per_frame");
+    let e = t.numbers("rms_error");
+    let at = |name: &str, count: f64| {
+        (0..t.rows.len()).find(|&i| sweep[i] == name && n[i] == count).map(|i| (s[i], e[i]))
+    };
+    let crossover = COUNTS
+        .iter()
+        .find(|&&c| matches!((at("objects_bvh", c as f64), at("objects_flat", c as f64)), (Some(b), Some(f)) if b.0 < f.0));
+    let same = (0..t.rows.len()).filter(|&i| sweep[i] == "objects_bvh" && e[i] == 0.0).count();
+    let ms = |x: Option<(f64, f64)>| x.map_or(f64::NAN, |v| v.0 * 1e3);
+    format!(
+        "BVH: faster than the flat list from {} objects on (the tracer uses it from {}); 1024 spheres {:.2} ms per frame against {:.1} ms flat; 10,000 spheres {:.1} ms, 100,000 {:.1} ms (about log N); the images are the same bit for bit where both were rendered ({same} counts)",
+        crossover.map_or("—".into(), |c| c.to_string()),
+        crate::trace::scene::BVH_FROM,
+        ms(at("objects_bvh", 1024.0)),
+        ms(at("objects_flat", 1024.0)),
+        ms(at("objects_bvh", 10_000.0)),
+        ms(at("objects_bvh", 100_000.0)),
+    )
 }

@@ -226,6 +226,25 @@ impl Scene {
         if !(hit.t > t_min && hit.t < t_max) {
             return None;
         }
+        Some(self.surface_hit(k, hit))
+    }
+
+    /// The hit record of object k at a t that [`Scene::hit_t`] found: built from t for spheres
+    /// and planes (the same t, point and normal that intersecting again would give, without
+    /// solving again), by intersecting for the other shapes.
+    fn record(&self, k: usize, ray: &Ray, t: f64) -> Option<SurfaceHit> {
+        let outward = match &self.objects[k].shape {
+            Shape::Sphere(s) => ray.at(t) - s.center(),
+            Shape::Plane { normal, .. } => *normal,
+            _ => return self.intersect_object(k, ray, 0.0, f64::INFINITY),
+        };
+        let hit = crate::intersect::Hit::new(ray, t, outward).ok()?;
+        Some(self.surface_hit(k, hit))
+    }
+
+    /// The record of a hit on object k: the material, the checker's where it has one.
+    fn surface_hit(&self, k: usize, hit: crate::intersect::Hit) -> SurfaceHit {
+        let o = &self.objects[k];
         let material = match &o.shape {
             Shape::Plane {
                 normal,
@@ -245,14 +264,14 @@ impl Scene {
             }
             _ => o.material,
         };
-        Some(SurfaceHit {
+        SurfaceHit {
             t: hit.t,
             point: hit.point,
             normal: hit.normal,
             front_face: hit.front_face,
             object: k,
             material,
-        })
+        }
     }
 
     /// The parameter of the nearest hit on object k in (t_min, t_max), without building the hit
@@ -307,8 +326,8 @@ impl Scene {
                 }
             }
         }
-        let (_, k) = best?;
-        self.intersect_object(k, ray, 0.0, f64::INFINITY)
+        let (t, k) = best?;
+        self.record(k, ray, t)
     }
 
     /// The fraction of light that reaches the end of a shadow ray: 0 behind an opaque object,
@@ -579,24 +598,81 @@ impl Scene {
     ) -> Result<(Image, RayCounts)> {
         let (w, h) = (self.camera.width, self.camera.height);
         let mut image = Image::new(w, h)?;
-        let max_depth = opts.max_depth.unwrap_or(self.max_depth);
-        let rays = self.camera.rays();
-        let rows: Vec<(Vec<[f64; 3]>, RayCounts)> = (0..h)
-            .into_par_iter()
-            .map(|y| {
-                let mut counts = RayCounts::default();
-                let row = (0..w)
-                    .map(|x| self.pixel(&rays, x, y, opts, max_depth, &mut counts))
-                    .collect();
-                row_done(y);
-                (row, counts)
-            })
-            .collect();
-        let mut total = RayCounts::default();
-        for (y, (row, counts)) in rows.into_iter().enumerate() {
+        let (rows, total) = self.rows(opts, row_done, |row| row.to_vec());
+        for (y, row) in rows.into_iter().enumerate() {
             image.pixels_mut()[y * w..(y + 1) * w].copy_from_slice(&row);
-            total.add(&counts);
         }
         Ok((image, total))
+    }
+
+    /// The image as 8-bit RGB, row by row ([`crate::image::tone_map`] at `exposure`), without
+    /// keeping the linear image: each row is tone-mapped as soon as it is traced, so the frame
+    /// costs 3 bytes per pixel (and one linear row per thread). The same pixels as [`render`]'s.
+    /// Errors: an image size the camera refuses.
+    ///
+    /// [`render`]: Scene::render
+    ///
+    /// ```
+    /// use luz::trace::{scene::SceneSpec, RenderOptions};
+    /// let spec = SceneSpec::from_json(r#"{ "camera": { "position": [0,0,5], "look_at": [0,0,0],
+    ///   "up": [0,1,0], "vfov": 45, "width": 8, "height": 8 }, "background": 0.25,
+    ///   "materials": { "m": { "color": 1.0, "kd": 1.0 } },
+    ///   "lights": [ { "type": "distant", "direction": [0,0,-1], "intensity": 1 } ],
+    ///   "objects": [ { "type": "sphere", "center": [0,0,0], "radius": 1, "material": "m" } ] }"#)?;
+    /// let scene = spec.build()?;
+    /// let (rgb, _) = scene.render_rgb8(&RenderOptions::default(), &|_| {}, 1.0)?;
+    /// let (image, _) = scene.render(&RenderOptions::default(), &|_| {})?;
+    /// assert_eq!(rgb, image.to_rgb8(1.0));
+    /// # Ok::<(), luz::Error>(())
+    /// ```
+    pub fn render_rgb8(
+        &self,
+        opts: &RenderOptions,
+        row_done: &(dyn Fn(usize) + Sync),
+        exposure: f64,
+    ) -> Result<(Vec<u8>, RayCounts)> {
+        Image::new(self.camera.width, self.camera.height)?; // the size check
+        let map = crate::image::ToneMap::new(exposure);
+        let (rows, total) = self.rows(opts, row_done, |row| {
+            row.iter()
+                .flat_map(|p| p.map(|v| map.apply(v)))
+                .collect::<Vec<u8>>()
+        });
+        Ok((rows.concat(), total))
+    }
+
+    /// Traces every row in parallel and turns each into `keep(row)` as soon as it is done.
+    fn rows<T: Send>(
+        &self,
+        opts: &RenderOptions,
+        row_done: &(dyn Fn(usize) + Sync),
+        keep: impl Fn(&[[f64; 3]]) -> T + Sync,
+    ) -> (Vec<T>, RayCounts) {
+        let w = self.camera.width;
+        let max_depth = opts.max_depth.unwrap_or(self.max_depth);
+        let rays = self.camera.rays();
+        let rows: Vec<(T, RayCounts)> = (0..self.camera.height)
+            .into_par_iter()
+            .map_init(
+                || vec![[0.0; 3]; w],
+                |row, y| {
+                    let mut counts = RayCounts::default();
+                    for (x, p) in row.iter_mut().enumerate() {
+                        *p = self.pixel(&rays, x, y, opts, max_depth, &mut counts);
+                    }
+                    row_done(y);
+                    (keep(row), counts)
+                },
+            )
+            .collect();
+        let mut total = RayCounts::default();
+        let kept = rows
+            .into_iter()
+            .map(|(row, counts)| {
+                total.add(&counts);
+                row
+            })
+            .collect();
+        (kept, total)
     }
 }

@@ -385,9 +385,9 @@ pub(crate) struct ObjectIndex {
     pub(crate) bvh: Option<Bvh>,
 }
 
-/// The number of bounded objects from which the BVH pays (measured: `luz study bvh`, see the
-/// book's tracer chapter).
-pub const BVH_FROM: usize = 8;
+/// The number of bounded objects from which the BVH pays: measured by `luz study tracer` (random
+/// spheres, 64 × 48, depth 2), where it is faster than the flat list from 4 objects on.
+pub const BVH_FROM: usize = 4;
 
 /// The box of a shape, or `None` when it is unbounded.
 fn bounds(shape: &Shape) -> Option<Aabb> {
