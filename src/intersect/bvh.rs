@@ -227,12 +227,10 @@ fn build(boxes: &[Aabb], order: &mut [u32], start: usize, end: usize, nodes: &mu
     if n <= LEAF {
         return;
     }
-    let centroids = order[start..end]
-        .iter()
-        .fold(Aabb::EMPTY, |b, &k| {
-            let c = boxes[k as usize].centre();
-            b.union(Aabb { lo: c, hi: c })
-        });
+    let centroids = order[start..end].iter().fold(Aabb::EMPTY, |b, &k| {
+        let c = boxes[k as usize].centre();
+        b.union(Aabb { lo: c, hi: c })
+    });
     let extent = centroids.hi - centroids.lo;
     let axis = if extent.x >= extent.y && extent.x >= extent.z {
         0

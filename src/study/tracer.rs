@@ -144,10 +144,25 @@ pub fn study(reps: usize) -> Table {
         if n <= 1024 {
             let flat = scene.with_bvh_from(usize::MAX);
             let (s_flat, img_flat) = time(&mut || frame(&flat));
-            t.push(vec!["objects_flat".into(), (n as f64).into(), 0.0.into(), s_flat.into()]);
-            t.push(vec!["objects_bvh".into(), (n as f64).into(), rms(&img_bvh, &img_flat).into(), s_bvh.into()]);
+            t.push(vec![
+                "objects_flat".into(),
+                (n as f64).into(),
+                0.0.into(),
+                s_flat.into(),
+            ]);
+            t.push(vec![
+                "objects_bvh".into(),
+                (n as f64).into(),
+                rms(&img_bvh, &img_flat).into(),
+                s_bvh.into(),
+            ]);
         } else {
-            t.push(vec!["objects_bvh".into(), (n as f64).into(), f64::NAN.into(), s_bvh.into()]);
+            t.push(vec![
+                "objects_bvh".into(),
+                (n as f64).into(),
+                f64::NAN.into(),
+                s_bvh.into(),
+            ]);
         }
     }
     t.charts.push(Chart {
@@ -210,17 +225,25 @@ pub fn study(reps: usize) -> Table {
 
 /// Where the BVH starts to pay, and how its cost grows.
 fn scale_finding(t: &Table) -> String {
-    let sweep: Vec<String> = t.rows.iter().map(|r| t.series_name(r, &["sweep"])).collect();
+    let sweep: Vec<String> = t
+        .rows
+        .iter()
+        .map(|r| t.series_name(r, &["sweep"]))
+        .collect();
     let n = t.numbers("setting");
     let s = t.numbers("seconds_per_frame");
     let e = t.numbers("rms_error");
     let at = |name: &str, count: f64| {
-        (0..t.rows.len()).find(|&i| sweep[i] == name && n[i] == count).map(|i| (s[i], e[i]))
+        (0..t.rows.len())
+            .find(|&i| sweep[i] == name && n[i] == count)
+            .map(|i| (s[i], e[i]))
     };
     let crossover = COUNTS
         .iter()
         .find(|&&c| matches!((at("objects_bvh", c as f64), at("objects_flat", c as f64)), (Some(b), Some(f)) if b.0 < f.0));
-    let same = (0..t.rows.len()).filter(|&i| sweep[i] == "objects_bvh" && e[i] == 0.0).count();
+    let same = (0..t.rows.len())
+        .filter(|&i| sweep[i] == "objects_bvh" && e[i] == 0.0)
+        .count();
     let ms = |x: Option<(f64, f64)>| x.map_or(f64::NAN, |v| v.0 * 1e3);
     format!(
         "BVH: faster than the flat list from {} objects on (the tracer uses it from {}); 1024 spheres {:.2} ms per frame against {:.1} ms flat; 10,000 spheres {:.1} ms, 100,000 {:.1} ms (about log N); the images are the same bit for bit where both were rendered ({same} counts)",

@@ -311,9 +311,9 @@ impl Scene {
         match &index.bvh {
             Some(bvh) => {
                 let t_max = best.map_or(f64::INFINITY, |b| b.0);
-                if let Some((t, i)) =
-                    bvh.nearest(ray, t_max, |i, limit| self.hit_t(index.bounded[i], ray, 0.0, limit))
-                {
+                if let Some((t, i)) = bvh.nearest(ray, t_max, |i, limit| {
+                    self.hit_t(index.bounded[i], ray, 0.0, limit)
+                }) {
                     best = Some((t, index.bounded[i]));
                 }
             }
