@@ -94,11 +94,17 @@ impl Attenuation {
     pub fn factor(&self, distance: f64) -> Result<f64> {
         let d = positive("d", distance)?;
         self.validate()?;
-        Ok(match *self {
+        Ok(self.factor_of_valid(d))
+    }
+
+    /// [`Attenuation::factor`] for coefficients validated when the light was made, at d > 0:
+    /// what a light's `incidence` uses, without validating again on every call.
+    fn factor_of_valid(&self, d: f64) -> f64 {
+        match *self {
             Attenuation::None => 1.0,
             Attenuation::InverseSquare => 1.0 / (d * d),
             Attenuation::Quadratic { c1, c2, c3 } => (1.0 / (c1 + c2 * d + c3 * d * d)).min(1.0),
-        })
+        }
     }
 }
 
@@ -279,7 +285,8 @@ impl PointLight {
     /// Errors: the point at the source itself (no direction).
     pub fn incidence(&self, point: DVec3) -> Result<Incidence> {
         let (to_light, d) = direction_and_distance(self.position, point)?;
-        let f = self.attenuation.factor(d)?;
+        // Validated by `new`; d > 0 and finite by `direction_and_distance`.
+        let f = self.attenuation.factor_of_valid(d);
         Ok(Incidence {
             to_light,
             distance: Some(d),
@@ -432,7 +439,7 @@ impl SpotLight {
     /// Errors: the point at the source.
     pub fn incidence(&self, point: DVec3) -> Result<Incidence> {
         let (to_light, d) = direction_and_distance(self.position, point)?;
-        let f = self.attenuation.factor(d)?;
+        let f = self.attenuation.factor_of_valid(d);
         let s = self.spot_factor(point)?;
         Ok(Incidence {
             to_light,

@@ -87,7 +87,9 @@ pub fn plane_parameter_unit(ray: &Ray, point: DVec3, unit_normal: DVec3) -> Opti
 /// t = n·(P₀ − P_s)/(n·d), or `None` when |n·d| < tolerance · |n| |d|.
 fn parameter(ray: &Ray, point: DVec3, n: DVec3, n_len: f64) -> Option<f64> {
     let n_dot_d = n.dot(ray.direction);
-    if n_dot_d.abs() < PARALLEL_TOLERANCE * n_len * ray.direction.length() {
+    // |n·d| < tol |n| |d|, squared: no square root per ray.
+    let bound = PARALLEL_TOLERANCE * n_len;
+    if n_dot_d * n_dot_d < bound * bound * ray.direction.length_squared() {
         return None;
     }
     Some(n.dot(point - ray.origin) / n_dot_d)

@@ -385,9 +385,12 @@ pub(crate) struct ObjectIndex {
     pub(crate) bvh: Option<Bvh>,
 }
 
-/// The number of bounded objects from which the BVH pays: measured by `luz study tracer` (random
-/// spheres, 64 × 48, depth 2), where it is faster than the flat list from 4 objects on.
-pub const BVH_FROM: usize = 4;
+/// The number of bounded objects from which the BVH is used. Measured in instructions
+/// (callgrind, one thread): for random spheres spread out (160 × 120, depth 2) the BVH is
+/// cheaper from 2 objects on (11.2 M against 12.4 M at 2, 17.2 M against 40.6 M at 16); for
+/// `four-spheres.json`, four large spheres filling the view, it costs 3.5 % more than the flat
+/// list (161.6 M against 156.1 M at 256 × 192). So the flat list stays up to 4 bounded objects.
+pub const BVH_FROM: usize = 5;
 
 /// The box of a shape, or `None` when it is unbounded.
 fn bounds(shape: &Shape) -> Option<Aabb> {
