@@ -132,10 +132,11 @@ impl Image {
     /// ```
     pub fn to_rgb8(&self, exposure: f64) -> Vec<u8> {
         let map = ToneMap::new(exposure);
-        self.pixels
-            .iter()
-            .flat_map(|p| p.map(|v| map.apply(v)))
-            .collect()
+        let mut out = Vec::with_capacity(3 * self.pixels.len());
+        for p in &self.pixels {
+            out.extend_from_slice(&[map.apply(p[0]), map.apply(p[1]), map.apply(p[2])]);
+        }
+        out
     }
 
     /// The image encoded as a PNG file (8-bit RGB), in memory.

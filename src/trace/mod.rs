@@ -634,9 +634,11 @@ impl Scene {
         Image::new(self.camera.width, self.camera.height)?; // the size check
         let map = crate::image::ToneMap::new(exposure);
         let (rows, total) = self.rows(opts, row_done, |row| {
-            row.iter()
-                .flat_map(|p| p.map(|v| map.apply(v)))
-                .collect::<Vec<u8>>()
+            let mut out = Vec::with_capacity(3 * row.len());
+            for p in row {
+                out.extend_from_slice(&[map.apply(p[0]), map.apply(p[1]), map.apply(p[2])]);
+            }
+            out
         });
         Ok((rows.concat(), total))
     }
