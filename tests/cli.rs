@@ -315,3 +315,29 @@ fn help_and_completions() {
     assert!(stdout(&["--help"]).contains("solve"));
     assert!(stdout(&["completions", "bash"]).contains("luz"));
 }
+
+#[test]
+fn a_scene_whose_mesh_file_is_missing_is_refused() {
+    let dir = std::env::temp_dir().join(format!("luz-mesh-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let scene = dir.join("s.json");
+    std::fs::write(
+        &scene,
+        r#"{ "camera": { "position": [0,0,5], "look_at": [0,0,0], "up": [0,1,0], "vfov": 45,
+        "width": 8, "height": 8 }, "materials": { "m": { "color": 1.0, "kd": 1.0 } }, "lights": [],
+        "objects": [ { "type": "mesh", "obj": "missing.obj", "material": "m" } ] }"#,
+    )
+    .unwrap();
+    let out = dir.join("o.png");
+    fails(
+        &[
+            "trace",
+            scene.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+        ],
+        "missing.obj",
+    );
+    assert!(!out.exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -377,3 +377,75 @@ fn trace_writes_png_and_ppm_and_reports_stats() {
     let v: serde_json::Value = serde_json::from_slice(&e.get_output().stdout).unwrap();
     assert_eq!(v["id"], "pixel 32,30");
 }
+
+#[test]
+fn a_mesh_scene_loads_its_obj_files_and_renders() {
+    use std::collections::BTreeMap;
+    let dir = format!("{}/exercises/scenes", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(format!("{dir}/mesh.json")).unwrap();
+    let mut spec = SceneSpec::from_json(&text).unwrap();
+    spec.camera.width = 64;
+    spec.camera.height = 48;
+    let meshes: BTreeMap<String, String> = spec
+        .mesh_files()
+        .iter()
+        .map(|f| {
+            (
+                f.to_string(),
+                std::fs::read_to_string(format!("{dir}/{f}")).unwrap(),
+            )
+        })
+        .collect();
+    let scene = spec.build_with_meshes(&meshes).unwrap();
+    // 48 × 24 quads of the torus, 20 faces of the icosahedron, the floor.
+    assert_eq!(scene.objects.len(), 2 * 48 * 24 + 20 + 1);
+    assert!(scene.uses_bvh());
+    // The same image through the BVH and through the flat list.
+    let opts = luz::trace::RenderOptions::default();
+    let (a, _) = scene.render(&opts, &|_| {}).unwrap();
+    let (b, _) = scene
+        .clone()
+        .with_bvh_from(usize::MAX)
+        .render(&opts, &|_| {})
+        .unwrap();
+    assert_eq!(a.to_rgb8(1.0), b.to_rgb8(1.0));
+    // A smooth triangle's normal is interpolated: the torus's outermost point faces +x.
+    let obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvn 0 0 1\nvn 1 0 1\nf 1//1 2//2 3//3\n";
+    let one = SceneSpec::from_json(
+        r#"{ "camera": { "position": [0.3,0.3,5], "look_at": [0.3,0.3,0], "up": [0,1,0], "vfov": 5,
+        "width": 1, "height": 1 }, "materials": { "m": { "color": 1.0, "kd": 1.0 } }, "lights": [],
+        "objects": [ { "type": "mesh", "obj": "t.obj", "material": "m" } ] }"#,
+    )
+    .unwrap();
+    let s = one
+        .build_with_meshes(&BTreeMap::from([("t.obj".into(), obj.into())]))
+        .unwrap();
+    let e = s.explain(0, 0, None, luz::report::Lang::En).unwrap();
+    let hit = &e.steps[1].text;
+    assert!(
+        !hit.contains("N = (0, 0, 1)"),
+        "the normal was not interpolated: {hit}"
+    );
+}
+
+#[test]
+fn a_broken_mesh_is_refused_not_a_panic() {
+    use std::collections::BTreeMap;
+    let spec = SceneSpec::from_json(
+        r#"{ "camera": { "position": [0,0,5], "look_at": [0,0,0], "up": [0,1,0], "vfov": 45,
+        "width": 8, "height": 8 }, "materials": { "m": { "color": 1.0, "kd": 1.0 } }, "lights": [],
+        "objects": [ { "type": "mesh", "obj": "bad.obj", "material": "m" } ] }"#,
+    )
+    .unwrap();
+    for bad in [
+        "v 0 0 0\nf 1 2 3\n",
+        "nonsense\n",
+        "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n",
+        "",
+    ] {
+        let e = spec
+            .build_with_meshes(&BTreeMap::from([("bad.obj".into(), bad.into())]))
+            .unwrap_err();
+        assert!(e.to_string().contains("objects[0].obj"), "{bad:?}: {e}");
+    }
+}

@@ -246,7 +246,9 @@ pub fn advise(
         .map_err(|e| Failure::unreadable(("scene file", "o arquivo da cena"), scene, &e))?;
     let spec =
         luz::trace::scene::SceneSpec::from_json(&text).map_err(|e| Failure::in_file(scene, e))?;
-    spec.build().map_err(|e| Failure::in_file(scene, e))?;
+    let meshes = super::trace::read_meshes(&spec, scene)?;
+    spec.build_with_meshes(&meshes)
+        .map_err(|e| Failure::in_file(scene, e))?;
     let table = luz::study::advise::advise(&spec, tolerance, luz::study::repetitions(true));
     Ok(match format {
         TableFormat::Text => table.to_text(),

@@ -44,6 +44,22 @@ fn parse_pixel(s: &str) -> Result<(usize, usize), Failure> {
     ))
 }
 
+/// The text of each OBJ file the scene's meshes name, read relative to the scene file.
+pub fn read_meshes(
+    spec: &SceneSpec,
+    scene: &std::path::Path,
+) -> Result<std::collections::BTreeMap<String, String>, Failure> {
+    let dir = scene.parent().unwrap_or(std::path::Path::new("."));
+    let mut meshes = std::collections::BTreeMap::new();
+    for name in spec.mesh_files() {
+        let path = dir.join(name);
+        let text = std::fs::read_to_string(&path)
+            .map_err(|e| Failure::unreadable(("mesh file", "o arquivo da malha"), &path, &e))?;
+        meshes.insert(name.to_string(), text);
+    }
+    Ok(meshes)
+}
+
 /// Runs the command.
 pub fn run(a: &Args) -> Result<String, Failure> {
     if !(1..=64).contains(&a.samples) {
@@ -89,7 +105,8 @@ pub fn run(a: &Args) -> Result<String, Failure> {
     if let Some(h) = a.height {
         spec.camera.height = h;
     }
-    let scene = spec.build().map_err(named)?;
+    let meshes = read_meshes(&spec, &a.scene)?;
+    let scene = spec.build_with_meshes(&meshes).map_err(named)?;
     if let Some(p) = &a.explain {
         let (x, y) = parse_pixel(p)?;
         let s = scene.explain(x, y, a.depth, a.lang)?;

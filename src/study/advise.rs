@@ -48,6 +48,7 @@ pub fn advise(spec: &SceneSpec, tolerance: f64, reps: usize) -> Table {
             | ObjectSpec::Quadric { center, .. } => *center,
             ObjectSpec::Triangle { a, .. } => *a,
             ObjectSpec::Plane { point, .. } => *point,
+            ObjectSpec::Mesh { translate, .. } => *translate,
         })
         .chain([eye])
         .collect();
@@ -99,6 +100,16 @@ pub fn advise(spec: &SceneSpec, tolerance: f64, reps: usize) -> Table {
                     "no cracks at shared edges and vertices; Möller–Trumbore lets up to 7 % through",
                 )
             }
+            ObjectSpec::Mesh { .. } => row(
+                k,
+                "mesh",
+                f64::NAN,
+                f64::NAN,
+                "watertight",
+                0.0,
+                f64::NAN,
+                "its triangles, through the BVH; no cracks at shared edges",
+            ),
             ObjectSpec::Plane { .. } => row(
                 k,
                 "plane",

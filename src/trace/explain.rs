@@ -12,7 +12,7 @@ fn shape_name(shape: &Shape, lang: Lang) -> &'static str {
     match shape {
         Shape::Sphere(_) => lang.pick("sphere", "a esfera"),
         Shape::Plane { .. } => lang.pick("plane", "o plano"),
-        Shape::Triangle(_) => lang.pick("triangle", "o triângulo"),
+        Shape::Triangle(_) | Shape::SmoothTriangle(..) => lang.pick("triangle", "o triângulo"),
         Shape::Quadric(..) => lang.pick("quadric", "a quádrica"),
         Shape::Torus(..) => lang.pick("torus", "o toro"),
     }

@@ -199,6 +199,12 @@ impl Scene {
                 _ => None,
             },
             Shape::Triangle([a, b, c]) => watertight(ray, *a, *b, *c, t_min).map(|h| h.hit),
+            Shape::SmoothTriangle([a, b, c], normals) => {
+                let h = watertight(ray, *a, *b, *c, t_min)?;
+                // Phong shading (§6.6): the normal interpolated from the vertices'.
+                let n = crate::shading::phong_normal(h.barycentric, *normals).ok()?;
+                crate::intersect::Hit::new(ray, h.t, n).ok()
+            }
             Shape::Quadric(q, clip) => q.intersect(ray, t_min, t_max, *clip),
             Shape::Torus(c, big, small) => {
                 let local = Ray {

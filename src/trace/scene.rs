@@ -252,6 +252,24 @@ pub enum ObjectSpec {
         /// Material name.
         material: String,
     },
+    /// A triangle mesh from a Wavefront OBJ file (its path relative to the scene file), scaled
+    /// then moved; smooth (Phong-shaded, §6.6) where the file gives vertex normals and `smooth`
+    /// is not false, faceted otherwise.
+    Mesh {
+        /// The OBJ file.
+        obj: String,
+        /// Material name.
+        material: String,
+        /// Uniform scale, applied first.
+        #[serde(default = "one")]
+        scale: f64,
+        /// Translation, applied after the scale.
+        #[serde(default)]
+        translate: DVec3,
+        /// Interpolate the file's vertex normals.
+        #[serde(default = "yes")]
+        smooth: bool,
+    },
     /// A torus about the z axis.
     Torus {
         /// Centre.
@@ -263,6 +281,10 @@ pub enum ObjectSpec {
         /// Material name.
         material: String,
     },
+}
+
+fn yes() -> bool {
+    true
 }
 
 /// A scene file.
@@ -331,6 +353,8 @@ pub enum Shape {
     Quadric(Quadric, Option<(DVec3, DVec3)>),
     /// A torus: centre, R, r.
     Torus(DVec3, f64, f64),
+    /// A mesh triangle with vertex normals, Phong-interpolated (§6.6).
+    SmoothTriangle([DVec3; 3], [DVec3; 3]),
 }
 
 /// A built object: its shape and its material's index.
@@ -402,7 +426,7 @@ fn bounds(shape: &Shape) -> Option<Aabb> {
                 hi: s.center() + r,
             }
         }
-        Shape::Triangle([a, b, c]) => Aabb {
+        Shape::Triangle([a, b, c]) | Shape::SmoothTriangle([a, b, c], _) => Aabb {
             lo: a.min(*b).min(*c),
             hi: a.max(*b).max(*c),
         },
@@ -494,6 +518,100 @@ fn relocate(location: String, e: Error) -> Error {
     }
 }
 
+/// The triangles of an OBJ text, scaled then translated: smooth ones where the file gives a
+/// normal per vertex and `smooth` is set. Errors: a malformed file, a non-finite scale or
+/// coordinate, no triangle at all.
+fn mesh_shapes(text: &str, scale: f64, translate: DVec3, smooth: bool) -> Result<Vec<Shape>> {
+    let scale = crate::error::positive("scale", scale)?;
+    if !translate.is_finite() {
+        return Err(invalid(
+            "translate".into(),
+            bi(
+                "expected finite coordinates",
+                "esperadas coordenadas finitas",
+            ),
+        ));
+    }
+    let options = tobj::LoadOptions {
+        single_index: true,
+        triangulate: true,
+        ignore_points: true,
+        ignore_lines: true,
+    };
+    let (models, _) = tobj::load_obj_buf(&mut text.as_bytes(), &options, |_| {
+        Err(tobj::LoadError::OpenFileFailed)
+    })
+    .map_err(|e| {
+        let e = e.to_string();
+        invalid(
+            String::new(),
+            bi(
+                format!("not a valid OBJ file: {e}"),
+                format!("não é um arquivo OBJ válido: {e}"),
+            ),
+        )
+    })?;
+    let mut shapes = Vec::new();
+    for model in &models {
+        let m = &model.mesh;
+        let vertex = |i: u32| {
+            let k = 3 * i as usize;
+            DVec3::new(
+                f64::from(m.positions[k]),
+                f64::from(m.positions[k + 1]),
+                f64::from(m.positions[k + 2]),
+            ) * scale
+                + translate
+        };
+        let normal = |i: u32| {
+            let k = 3 * i as usize;
+            DVec3::new(
+                f64::from(m.normals[k]),
+                f64::from(m.normals[k + 1]),
+                f64::from(m.normals[k + 2]),
+            )
+        };
+        let has_normals = smooth && m.normals.len() == m.positions.len();
+        let count = (m.positions.len() / 3) as u32;
+        if m.indices.iter().any(|i| *i >= count) {
+            return Err(invalid(
+                String::new(),
+                bi(
+                    "a face names a vertex the file does not have",
+                    "uma face cita um vértice que o arquivo não tem",
+                ),
+            ));
+        }
+        for tri in m.indices.chunks_exact(3) {
+            let v = [vertex(tri[0]), vertex(tri[1]), vertex(tri[2])];
+            if !v.iter().all(|p| p.is_finite()) {
+                return Err(invalid(
+                    String::new(),
+                    bi("a vertex is not finite", "um vértice não é finito"),
+                ));
+            }
+            // A degenerate triangle has no plane: skip it (a mesh may hold a few).
+            if (v[1] - v[0]).cross(v[2] - v[0]).length_squared() == 0.0 {
+                continue;
+            }
+            let n = has_normals.then(|| [normal(tri[0]), normal(tri[1]), normal(tri[2])]);
+            shapes.push(match n {
+                Some(n) if n.iter().all(|x| x.length_squared() > 0.0 && x.is_finite()) => {
+                    Shape::SmoothTriangle(v, n)
+                }
+                _ => Shape::Triangle(v),
+            });
+        }
+    }
+    if shapes.is_empty() {
+        return Err(invalid(
+            String::new(),
+            bi("the mesh has no triangle", "a malha não tem triângulos"),
+        ));
+    }
+    Ok(shapes)
+}
+
 /// Splits a colour into a unit RGB colour and an intensity scale (for the scalar light models).
 fn intensity_rgb(c: &Color, loc: &str) -> Result<(f64, [f64; 3])> {
     let rgb = c.rgb();
@@ -546,6 +664,49 @@ impl SceneSpec {
     /// # Ok::<(), luz::Error>(())
     /// ```
     pub fn build(&self) -> Result<Scene> {
+        self.build_with_meshes(&BTreeMap::new())
+    }
+
+    /// The OBJ files the scene's meshes name, as written (relative to the scene file).
+    ///
+    /// ```
+    /// use luz::trace::scene::SceneSpec;
+    /// let spec = SceneSpec::from_json(r#"{ "camera": { "position": [0,0,5], "look_at": [0,0,0],
+    ///   "up": [0,1,0], "vfov": 45, "width": 8, "height": 8 },
+    ///   "materials": { "m": { "color": 1.0, "kd": 1.0 } }, "lights": [],
+    ///   "objects": [ { "type": "mesh", "obj": "ball.obj", "material": "m" } ] }"#)?;
+    /// assert_eq!(spec.mesh_files(), vec!["ball.obj"]);
+    /// # Ok::<(), luz::Error>(())
+    /// ```
+    #[must_use]
+    pub fn mesh_files(&self) -> Vec<&str> {
+        self.objects
+            .iter()
+            .filter_map(|o| match o {
+                ObjectSpec::Mesh { obj, .. } => Some(obj.as_str()),
+                _ => None,
+            })
+            .collect()
+    }
+
+    /// [`SceneSpec::build`] with the text of each mesh's OBJ file, by the name the scene gives
+    /// it (the caller reads the files: the library does no I/O). Errors: those of `build`, a
+    /// mesh whose text is missing or malformed, a mesh with no triangle.
+    ///
+    /// ```
+    /// use luz::trace::scene::SceneSpec;
+    /// use std::collections::BTreeMap;
+    /// let spec = SceneSpec::from_json(r#"{ "camera": { "position": [0,0,5], "look_at": [0,0,0],
+    ///   "up": [0,1,0], "vfov": 45, "width": 8, "height": 8 },
+    ///   "materials": { "m": { "color": 1.0, "kd": 1.0 } }, "lights": [],
+    ///   "objects": [ { "type": "mesh", "obj": "tri.obj", "material": "m" } ] }"#)?;
+    /// let obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    /// let scene = spec.build_with_meshes(&BTreeMap::from([("tri.obj".to_string(), obj.to_string())]))?;
+    /// assert_eq!(scene.objects.len(), 1);
+    /// assert!(spec.build().is_err()); // the mesh's text was not given
+    /// # Ok::<(), luz::Error>(())
+    /// ```
+    pub fn build_with_meshes(&self, meshes: &BTreeMap<String, String>) -> Result<Scene> {
         self.camera
             .validate()
             .map_err(|e| relocate("camera".into(), e))?;
@@ -757,6 +918,31 @@ impl SceneSpec {
                     )),
                 }
             };
+            if let ObjectSpec::Mesh {
+                obj,
+                material,
+                scale,
+                translate,
+                smooth,
+            } = o
+            {
+                let m = find(&loc, material)?;
+                let text = meshes.get(obj).ok_or_else(|| {
+                    invalid(
+                        format!("{loc}.obj"),
+                        bi(
+                            format!("{obj:?} was not loaded (read the file and pass its text)"),
+                            format!("{obj:?} não foi carregado (leia o arquivo e passe seu texto)"),
+                        ),
+                    )
+                })?;
+                for shape in mesh_shapes(text, *scale, *translate, *smooth)
+                    .map_err(|e| relocate(format!("{loc}.obj"), e))?
+                {
+                    objects.push(Object { shape, material: m });
+                }
+                continue;
+            }
             let (shape, material) = match o {
                 ObjectSpec::Sphere {
                     center,
@@ -901,6 +1087,7 @@ impl SceneSpec {
                     }
                     (Shape::Torus(*center, big, small), find(&loc, material)?)
                 }
+                ObjectSpec::Mesh { .. } => unreachable!("meshes are expanded above"),
             };
             objects.push(Object { shape, material });
         }
