@@ -127,30 +127,26 @@ pub fn study(reps: usize) -> Table {
             ]);
         }
     }
-    t.charts.push(Chart {
-        title: "largest error of R against n₂/n₁",
-        x: "index_ratio",
-        y: "max_abs_error_R",
-        series: &["method"],
-        log_x: true,
-        log_y: true,
-        pareto: false,
-        floors: vec![("10⁻⁶".into(), 1e-6)],
-        worst_per_series: false,
-        only: None,
-    });
-    t.charts.push(Chart {
-        title: "largest error of R against cost",
-        x: "ns_per_call",
-        y: "max_abs_error_R",
-        series: &["method"],
-        log_x: false,
-        log_y: true,
-        pareto: true,
-        floors: vec![],
-        worst_per_series: true,
-        only: None,
-    });
+    t.charts.push(
+        Chart::new(
+            "largest error of R against n₂/n₁",
+            "index_ratio",
+            "max_abs_error_R",
+            &["method"],
+        )
+        .log(true, true)
+        .floor("10⁻⁶", 1e-6),
+    );
+    t.charts.push(
+        Chart::new(
+            "largest error of R against cost",
+            "ns_per_call",
+            "max_abs_error_R",
+            &["method"],
+        )
+        .log(false, true)
+        .pareto(),
+    );
     // Where the cosine cannot carry the angle: fresnel (from cos θ) against snell.
     let (mut disagree_cos, mut disagree_angle, mut of) = (0, 0, 0);
     for e in -12..=-6 {

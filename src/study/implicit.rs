@@ -151,30 +151,26 @@ pub fn study(reps: usize) -> Table {
             ]);
         }
     }
-    t.charts.push(Chart {
-        title: "error of t against cost, by tolerance",
-        x: "ns_per_test",
-        y: "max_abs_error_t",
-        series: &["method"],
-        log_x: true,
-        log_y: true,
-        pareto: true,
-        floors: vec![("10⁻⁶".into(), 1e-6)],
-        worst_per_series: false,
-        only: None,
-    });
-    t.charts.push(Chart {
-        title: "iterations against tolerance",
-        x: "tolerance",
-        y: "mean_iterations",
-        series: &["method"],
-        log_x: true,
-        log_y: false,
-        pareto: false,
-        floors: vec![],
-        worst_per_series: false,
-        only: None,
-    });
+    t.charts.push(
+        Chart::new(
+            "error of t against cost, by tolerance",
+            "ns_per_test",
+            "max_abs_error_t",
+            &["method"],
+        )
+        .log(true, true)
+        .pareto_of_settings()
+        .floor("10⁻⁶", 1e-6),
+    );
+    t.charts.push(
+        Chart::new(
+            "iterations against tolerance",
+            "tolerance",
+            "mean_iterations",
+            &["method"],
+        )
+        .log(true, false),
+    );
     let err = t.numbers("max_abs_error_t");
     let cost = t.numbers("ns_per_test");
     let shell = t.numbers("thin_shell_miss_rate");

@@ -79,18 +79,15 @@ pub fn study(reps: usize) -> Table {
             ]);
         }
     }
-    t.charts.push(Chart {
-        title: "Blinn's highlight against Phong's (exponent 4n), by n",
-        x: "phong_exponent",
-        y: "max_abs_difference",
-        series: &["method"],
-        log_x: true,
-        log_y: false,
-        pareto: false,
-        floors: vec![],
-        worst_per_series: false,
-        only: None,
-    });
+    t.charts.push(
+        Chart::new(
+            "Blinn's highlight against Phong's (exponent 4n), by n",
+            "phong_exponent",
+            "max_abs_difference",
+            &["method"],
+        )
+        .log(true, false),
+    );
     let diff = t.numbers("max_abs_difference");
     let m = EXPONENTS.len();
     t.findings = vec![

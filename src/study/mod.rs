@@ -106,7 +106,7 @@ pub fn family(name: &str) -> Option<&'static Family> {
 }
 use crate::intersect::quadric::Quadric;
 use crate::intersect::sphere::{Roots, chapter_roots, naive_roots, robust_roots};
-use crate::intersect::triangle::{TriangleHit, moller_trumbore, watertight};
+use crate::intersect::triangle::{moller_trumbore, watertight};
 use crate::rng::SplitMix64;
 use glam::DVec3;
 use num_traits::Float;
@@ -484,46 +484,16 @@ pub(crate) fn sphere_workload(n: usize) -> (Vec<[f64; 3]>, Vec<[f32; 3]>) {
     (d64, d32)
 }
 
-fn fan() -> (DVec3, Vec<DVec3>) {
-    let c = DVec3::new(0.123_456_7, 0.765_432_1, 0.314_159_2);
-    let rim = (0..7)
-        .map(|i| {
-            let a = i as f64 * std::f64::consts::TAU / 7.0 + 0.1;
-            c + DVec3::new(a.cos() * 1.7, a.sin() * 1.3, 0.3 * a.cos() + 0.2 * a.sin())
-        })
-        .collect();
-    (c, rim)
-}
-
-type TriangleFn = fn(&Ray, DVec3, DVec3, DVec3, f64) -> Option<TriangleHit>;
-
-fn crack_cases(test: TriangleFn) -> Vec<CaseResult> {
-    let (c, rim) = fan();
-    let hits = |r: &Ray| {
-        (0..rim.len())
-            .filter(|&i| test(r, c, rim[i], rim[(i + 1) % rim.len()], 0.0).is_some())
-            .count()
+fn crack_cases(test: triangle::Test) -> Vec<CaseResult> {
+    // The eye at (0.3, −0.2, 5) itself: the fan's centre is near the origin.
+    let (c, _) = triangle::fan(0.0);
+    let shots = triangle::Shots {
+        eye: DVec3::new(0.3, -0.2, 5.0) - c,
+        per_edge: 2000,
+        at_vertex: 2000,
+        step: 0.001,
     };
-    let eye = DVec3::new(0.3, -0.2, 5.0);
-    let (mut edge, mut edge_n) = (0, 0);
-    for e in &rim {
-        for k in 1..2000 {
-            let target = c + (k as f64 / 2000.0) * (*e - c);
-            if let Ok(r) = Ray::new(eye, target - eye) {
-                edge += (hits(&r) == 0) as usize;
-                edge_n += 1;
-            }
-        }
-    }
-    let (mut vertex, mut vertex_n) = (0, 0);
-    for k in 0..2000 {
-        let a = k as f64 * 0.001;
-        let o = c + DVec3::new(a.cos() * 3.0, a.sin() * 3.0, 4.0 + a);
-        if let Ok(r) = Ray::new(o, c - o) {
-            vertex += (hits(&r) == 0) as usize;
-            vertex_n += 1;
-        }
-    }
+    let (edge, edge_n, vertex, vertex_n) = triangle::cracks(test, 0.0, &shots);
     vec![
         CaseResult {
             case: "edge_cracks",
@@ -764,18 +734,36 @@ fn median_seconds<T>(
     reps: usize,
     mut f: impl FnMut() -> crate::Result<T>,
 ) -> crate::Result<(f64, T)> {
+    let mut failure = None;
+    let (s, last) = timed(reps, || match f() {
+        Ok(v) => Some(v),
+        Err(e) => {
+            failure = Some(e);
+            None
+        }
+    });
+    match (failure, last) {
+        (Some(e), _) => Err(e),
+        (None, Some(v)) => Ok((s, v)),
+        (None, None) => unreachable!("a run without a result or an error"),
+    }
+}
+
+/// The median wall-clock seconds of `reps` runs of `f` (at least one), and its last result:
+/// the timing of the studies whose unit of work is a whole frame or solve.
+pub(crate) fn timed<T>(reps: usize, mut f: impl FnMut() -> T) -> (f64, T) {
     let mut times = Vec::with_capacity(reps.max(1));
     let mut last = None;
     for _ in 0..reps.max(1) {
         let start = Instant::now();
-        let v = black_box(f()?);
+        let v = black_box(f());
         times.push(start.elapsed().as_secs_f64());
         last = Some(v);
     }
-    Ok((
+    (
         median(&times).unwrap_or(0.0),
-        last.expect("at least one repetition"),
-    ))
+        last.expect("at least one run"),
+    )
 }
 
 /// Times the form factors (each method in `methods`) and the three solvers for a room at each

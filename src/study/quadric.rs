@@ -175,30 +175,26 @@ pub fn study(reps: usize) -> Table {
             ]);
         }
     }
-    t.charts.push(Chart {
-        title: "relative error of t against the ray's angle to the axis",
-        x: "angle_to_axis",
-        y: "relative_error_t",
-        series: &["method", "frame"],
-        log_x: true,
-        log_y: true,
-        pareto: false,
-        floors: vec![("10⁻⁶".into(), 1e-6)],
-        worst_per_series: false,
-        only: None,
-    });
-    t.charts.push(Chart {
-        title: "worst error against cost",
-        x: "ns_per_test",
-        y: "relative_error_t",
-        series: &["method", "frame"],
-        log_x: false,
-        log_y: true,
-        pareto: true,
-        floors: vec![],
-        worst_per_series: true,
-        only: None,
-    });
+    t.charts.push(
+        Chart::new(
+            "relative error of t against the ray's angle to the axis",
+            "angle_to_axis",
+            "relative_error_t",
+            &["method", "frame"],
+        )
+        .log(true, true)
+        .floor("10⁻⁶", 1e-6),
+    );
+    t.charts.push(
+        Chart::new(
+            "worst error against cost",
+            "ns_per_test",
+            "relative_error_t",
+            &["method", "frame"],
+        )
+        .log(false, true)
+        .pareto(),
+    );
     let err = t.numbers("relative_error_t");
     let m = ANGLES.len();
     let first_fail = |k: usize| {

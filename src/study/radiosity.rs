@@ -10,8 +10,8 @@
 //! - The three solvers on the unit cube (96 patches, exact form factors): the residual after
 //!   each iteration against the time spent.
 
-use super::median;
 use super::table::{Chart, Table, accuracy, label, timing};
+use super::timed as seconds;
 use crate::radiosity::form_factor::{
     parallel_rectangles, parallel_rectangles_closed_form, patch_to_patch, quadrature,
 };
@@ -19,8 +19,6 @@ use crate::radiosity::hemicube::{Hemicube, hemisphere_form_factors};
 use crate::radiosity::solve::SolveOptions;
 use crate::radiosity::{FormFactorMethod, RoomSpec, Solver};
 use glam::DVec3;
-use std::hint::black_box;
-use std::time::Instant;
 
 const FLOOR: [DVec3; 4] = [
     DVec3::new(0.0, 0.0, 0.0),
@@ -34,19 +32,6 @@ const CEILING: [DVec3; 4] = [
     DVec3::new(1.0, 1.0, 1.0),
     DVec3::new(1.0, 0.0, 1.0),
 ];
-
-/// The median seconds of `reps` runs of `f`, and its last value.
-fn seconds<T>(reps: usize, mut f: impl FnMut() -> T) -> (f64, T) {
-    let mut times = Vec::new();
-    let mut last = None;
-    for _ in 0..reps.max(1) {
-        let start = Instant::now();
-        let v = black_box(f());
-        times.push(start.elapsed().as_secs_f64());
-        last = Some(v);
-    }
-    (median(&times).unwrap_or(0.0), last.expect("one run"))
-}
 
 fn centre_factor(resolution: usize, hemisphere: bool, centre: DVec3) -> f64 {
     let target = vec![CEILING.to_vec()];
@@ -205,42 +190,39 @@ pub fn study(reps: usize) -> Table {
             }
         }
     }
-    t.charts.push(Chart {
-        title: "form factor between two unit squares: error against time",
-        x: "seconds",
-        y: "relative_error",
-        series: &["method"],
-        log_x: true,
-        log_y: true,
-        pareto: true,
-        floors: vec![("10⁻⁶".into(), 1e-6)],
-        worst_per_series: false,
-        only: Some(("part", "form_factor")),
-    });
-    t.charts.push(Chart {
-        title: "F of two squares of side X at distance 1: the closed form and its series",
-        x: "parameter",
-        y: "relative_error",
-        series: &["method"],
-        log_x: true,
-        log_y: true,
-        pareto: false,
-        floors: vec![("10⁻⁶".into(), 1e-6)],
-        worst_per_series: false,
-        only: Some(("part", "small_patches")),
-    });
-    t.charts.push(Chart {
-        title: "solvers on the unit cube: residual against time",
-        x: "seconds",
-        y: "relative_error",
-        series: &["method"],
-        log_x: true,
-        log_y: true,
-        pareto: false,
-        floors: vec![],
-        worst_per_series: false,
-        only: Some(("part", "solver")),
-    });
+    t.charts.push(
+        Chart::new(
+            "form factor between two unit squares: error against time",
+            "seconds",
+            "relative_error",
+            &["method"],
+        )
+        .log(true, true)
+        .pareto_of_settings()
+        .floor("10⁻⁶", 1e-6)
+        .only("part", "form_factor"),
+    );
+    t.charts.push(
+        Chart::new(
+            "F of two squares of side X at distance 1: the closed form and its series",
+            "parameter",
+            "relative_error",
+            &["method"],
+        )
+        .log(true, true)
+        .floor("10⁻⁶", 1e-6)
+        .only("part", "small_patches"),
+    );
+    t.charts.push(
+        Chart::new(
+            "solvers on the unit cube: residual against time",
+            "seconds",
+            "relative_error",
+            &["method"],
+        )
+        .log(true, true)
+        .only("part", "solver"),
+    );
     t.findings = findings(&t);
     t
 }

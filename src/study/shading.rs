@@ -5,14 +5,12 @@
 //! covers (so a wrong silhouette counts), in units of the peak intensity; the cost is seconds
 //! per frame.
 
-use super::median;
 use super::table::{Chart, Table, accuracy, label, timing};
 use crate::camera::Camera;
 use crate::intersect::sphere::{Sphere, SphereMethod};
 use crate::raster::{DepthBuffer, rasterize};
 use crate::shading::{flat_shade, gouraud, phong_normal};
 use glam::DVec3;
-use std::time::Instant;
 
 /// Segments around the sphere's equator (half as many from pole to pole).
 pub const SEGMENTS: [usize; 5] = [8, 16, 32, 64, 128];
@@ -157,16 +155,7 @@ pub fn study(reps: usize) -> Table {
         ],
     );
     let reps = reps.clamp(1, 9);
-    let time = |f: &mut dyn FnMut() -> Vec<Option<f64>>| {
-        let mut times = Vec::new();
-        let mut last = Vec::new();
-        for _ in 0..reps {
-            let start = Instant::now();
-            last = f();
-            times.push(start.elapsed().as_secs_f64());
-        }
-        (median(&times).unwrap_or(0.0), last)
-    };
+    let time = |f: &mut dyn FnMut() -> Vec<Option<f64>>| super::timed(reps, f);
     let (exact_s, reference) = time(&mut exact);
     for (k, method) in ["flat", "gouraud", "phong"].iter().enumerate() {
         for &n in &SEGMENTS {
@@ -190,30 +179,25 @@ pub fn study(reps: usize) -> Table {
         0.0.into(),
         exact_s.into(),
     ]);
-    t.charts.push(Chart {
-        title: "rms image error against time per frame",
-        x: "seconds_per_frame",
-        y: "rms_error",
-        series: &["method"],
-        log_x: true,
-        log_y: true,
-        pareto: true,
-        floors: vec![],
-        worst_per_series: false,
-        only: None,
-    });
-    t.charts.push(Chart {
-        title: "rms image error against the mesh's resolution",
-        x: "segments",
-        y: "rms_error",
-        series: &["method"],
-        log_x: true,
-        log_y: true,
-        pareto: false,
-        floors: vec![],
-        worst_per_series: false,
-        only: None,
-    });
+    t.charts.push(
+        Chart::new(
+            "rms image error against time per frame",
+            "seconds_per_frame",
+            "rms_error",
+            &["method"],
+        )
+        .log(true, true)
+        .pareto_of_settings(),
+    );
+    t.charts.push(
+        Chart::new(
+            "rms image error against the mesh's resolution",
+            "segments",
+            "rms_error",
+            &["method"],
+        )
+        .log(true, true),
+    );
     let err = t.numbers("rms_error");
     let inner = t.numbers("rms_error_interior");
     let secs = t.numbers("seconds_per_frame");

@@ -6,14 +6,12 @@
 //! dark by the ray but lit by the method (Peter Panning: a bias beyond the wall's thickness
 //! lets the light through at its foot; or coarse texels at the shadow's edge).
 
-use super::median;
 use super::table::{Chart, Table, accuracy, label, timing};
 use crate::camera::Camera;
 use crate::intersect::Ray;
 use crate::intersect::triangle::watertight;
 use crate::shadow::{ShadowMap, ShadowVolume, in_shadow};
 use glam::DVec3;
-use std::time::Instant;
 
 /// The shadow-map resolutions.
 pub const RESOLUTIONS: [usize; 5] = [64, 128, 256, 512, 1024];
@@ -188,16 +186,7 @@ pub fn study(reps: usize) -> Table {
             / n;
         (acne, leak)
     };
-    let time = |f: &mut dyn FnMut() -> Vec<bool>| {
-        let mut times = Vec::new();
-        let mut last = Vec::new();
-        for _ in 0..reps {
-            let start = Instant::now();
-            last = f();
-            times.push(start.elapsed().as_secs_f64());
-        }
-        (median(&times).unwrap_or(0.0), last)
-    };
+    let time = |f: &mut dyn FnMut() -> Vec<bool>| super::timed(reps, f);
     for &res in &RESOLUTIONS {
         for &bias in &BIASES {
             let (s, lit) = time(&mut || {
@@ -239,30 +228,26 @@ pub fn study(reps: usize) -> Table {
         (acne + leak).into(),
         s.into(),
     ]);
-    t.charts.push(Chart {
-        title: "shadow map: misclassified floor pixels against resolution, by bias",
-        x: "resolution",
-        y: "misclassified_rate",
-        series: &["method", "bias"],
-        log_x: true,
-        log_y: false,
-        pareto: false,
-        floors: vec![],
-        worst_per_series: false,
-        only: Some(("method", "shadow_map")),
-    });
-    t.charts.push(Chart {
-        title: "misclassified against time per frame",
-        x: "seconds_per_frame",
-        y: "misclassified_rate",
-        series: &["method"],
-        log_x: true,
-        log_y: false,
-        pareto: true,
-        floors: vec![],
-        worst_per_series: false,
-        only: None,
-    });
+    t.charts.push(
+        Chart::new(
+            "shadow map: misclassified floor pixels against resolution, by bias",
+            "resolution",
+            "misclassified_rate",
+            &["method", "bias"],
+        )
+        .log(true, false)
+        .only("method", "shadow_map"),
+    );
+    t.charts.push(
+        Chart::new(
+            "misclassified against time per frame",
+            "seconds_per_frame",
+            "misclassified_rate",
+            &["method"],
+        )
+        .log(true, false)
+        .pareto_of_settings(),
+    );
     let acne = t.numbers("acne_rate");
     let leak = t.numbers("leak_rate");
     let mis = t.numbers("misclassified_rate");

@@ -217,43 +217,34 @@ pub fn study(reps: usize) -> Table {
             ]);
         }
     }
-    let floors = vec![];
-    t.charts.push(Chart {
-        title: "error of t against distance / radius",
-        x: "distance_ratio",
-        y: "max_error_over_r",
-        series: &["method", "precision"],
-        log_x: true,
-        log_y: true,
-        pareto: false,
-        floors,
-        worst_per_series: false,
-        only: None,
-    });
-    t.charts.push(Chart {
-        title: "hit or miss wrong near the rim (against the f64 ray)",
-        x: "distance_ratio",
-        y: "rim_misclassified_vs_f64_ray",
-        series: &["method", "precision"],
-        log_x: true,
-        log_y: false,
-        pareto: false,
-        floors: vec![],
-        worst_per_series: false,
-        only: None,
-    });
-    t.charts.push(Chart {
-        title: "worst error over the sweep against cost",
-        x: "ns_t_only",
-        y: "max_error_over_r",
-        series: &["method", "precision"],
-        log_x: false,
-        log_y: true,
-        pareto: true,
-        floors: vec![],
-        worst_per_series: true,
-        only: None,
-    });
+    t.charts.push(
+        Chart::new(
+            "error of t against distance / radius",
+            "distance_ratio",
+            "max_error_over_r",
+            &["method", "precision"],
+        )
+        .log(true, true),
+    );
+    t.charts.push(
+        Chart::new(
+            "hit or miss wrong near the rim (against the f64 ray)",
+            "distance_ratio",
+            "rim_misclassified_vs_f64_ray",
+            &["method", "precision"],
+        )
+        .log(true, false),
+    );
+    t.charts.push(
+        Chart::new(
+            "worst error over the sweep against cost",
+            "ns_t_only",
+            "max_error_over_r",
+            &["method", "precision"],
+        )
+        .log(false, true)
+        .pareto(),
+    );
     t.findings = findings(&t);
     t
 }

@@ -86,6 +86,74 @@ pub struct Chart {
     pub only: Option<(&'static str, &'static str)>,
 }
 
+impl Chart {
+    /// `y` against `x`, one series per value of the `series` columns, linear axes, nothing
+    /// else; the setters below add the rest.
+    ///
+    /// ```
+    /// use luz::study::table::Chart;
+    /// let c = Chart::new("error against cost", "ns", "error", &["method"]).log(true, true).pareto();
+    /// assert!(c.log_x && c.log_y && c.pareto && c.worst_per_series);
+    /// ```
+    #[must_use]
+    pub fn new(
+        title: &'static str,
+        x: &'static str,
+        y: &'static str,
+        series: &'static [&'static str],
+    ) -> Self {
+        Chart {
+            title,
+            x,
+            y,
+            series,
+            log_x: false,
+            log_y: false,
+            pareto: false,
+            floors: Vec::new(),
+            worst_per_series: false,
+            only: None,
+        }
+    }
+
+    /// Logarithmic axes.
+    #[must_use]
+    pub fn log(mut self, x: bool, y: bool) -> Self {
+        self.log_x = x;
+        self.log_y = y;
+        self
+    }
+
+    /// A chart of error against cost: the Pareto front marked, each series as its worst point.
+    #[must_use]
+    pub fn pareto(mut self) -> Self {
+        self.pareto = true;
+        self.worst_per_series = true;
+        self
+    }
+
+    /// The Pareto front marked, every row a point (settings of one method are points apart).
+    #[must_use]
+    pub fn pareto_of_settings(mut self) -> Self {
+        self.pareto = true;
+        self
+    }
+
+    /// A horizontal reference line.
+    #[must_use]
+    pub fn floor(mut self, label: &str, y: f64) -> Self {
+        self.floors.push((label.to_string(), y));
+        self
+    }
+
+    /// Only the rows whose `column` holds `value`.
+    #[must_use]
+    pub fn only(mut self, column: &'static str, value: &'static str) -> Self {
+        self.only = Some((column, value));
+        self
+    }
+}
+
 /// A family's study.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Table {

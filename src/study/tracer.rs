@@ -5,12 +5,10 @@
 //! the rms difference of the linear images (all pixels, all channels); the cost is seconds per
 //! frame on the machine's cores.
 
-use super::median;
 use super::table::{Chart, Table, accuracy, label, timing};
 use crate::image::Image;
 use crate::trace::RenderOptions;
 use crate::trace::scene::SceneSpec;
-use std::time::Instant;
 
 /// The depths of the sweep.
 pub const DEPTHS: [usize; 9] = [0, 1, 2, 3, 4, 5, 6, 7, 8];
@@ -96,16 +94,7 @@ pub fn study(reps: usize) -> Table {
         ],
     );
     let reps = reps.clamp(1, 5);
-    let time = |f: &mut dyn FnMut() -> Image| {
-        let mut times = Vec::new();
-        let mut last = None;
-        for _ in 0..reps {
-            let start = Instant::now();
-            last = Some(f());
-            times.push(start.elapsed().as_secs_f64());
-        }
-        (median(&times).unwrap_or(0.0), last.expect("one frame"))
-    };
+    let time = |f: &mut dyn FnMut() -> Image| super::timed(reps, f);
     let glass = scene(
         include_str!("../../exercises/scenes/glass-cube.json"),
         128,
@@ -165,42 +154,35 @@ pub fn study(reps: usize) -> Table {
             ]);
         }
     }
-    t.charts.push(Chart {
-        title: "glass cube: image error against the ray tree's depth",
-        x: "setting",
-        y: "rms_error",
-        series: &["sweep"],
-        log_x: false,
-        log_y: true,
-        pareto: false,
-        floors: vec![],
-        worst_per_series: false,
-        only: Some(("sweep", "depth")),
-    });
-    t.charts.push(Chart {
-        title: "area light: image error against shadow samples",
-        x: "setting",
-        y: "rms_error",
-        series: &["sweep"],
-        log_x: true,
-        log_y: true,
-        pareto: false,
-        floors: vec![],
-        worst_per_series: false,
-        only: Some(("sweep", "area_samples")),
-    });
-    t.charts.push(Chart {
-        title: "random spheres: time per frame against the number of objects",
-        x: "setting",
-        y: "seconds_per_frame",
-        series: &["sweep"],
-        log_x: true,
-        log_y: true,
-        pareto: false,
-        floors: vec![],
-        worst_per_series: false,
-        only: None,
-    });
+    t.charts.push(
+        Chart::new(
+            "glass cube: image error against the ray tree's depth",
+            "setting",
+            "rms_error",
+            &["sweep"],
+        )
+        .log(false, true)
+        .only("sweep", "depth"),
+    );
+    t.charts.push(
+        Chart::new(
+            "area light: image error against shadow samples",
+            "setting",
+            "rms_error",
+            &["sweep"],
+        )
+        .log(true, true)
+        .only("sweep", "area_samples"),
+    );
+    t.charts.push(
+        Chart::new(
+            "random spheres: time per frame against the number of objects",
+            "setting",
+            "seconds_per_frame",
+            &["sweep"],
+        )
+        .log(true, true),
+    );
     let err = t.numbers("rms_error");
     let secs = t.numbers("seconds_per_frame");
     let d = DEPTHS.len();

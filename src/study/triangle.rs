@@ -13,9 +13,10 @@ use std::hint::black_box;
 /// The offsets of the fan from the origin.
 pub const OFFSETS: [f64; 5] = [0.0, 1e2, 1e4, 1e5, 1e6];
 
-type Test = fn(&Ray, DVec3, DVec3, DVec3, f64) -> Option<TriangleHit>;
+pub(crate) type Test = fn(&Ray, DVec3, DVec3, DVec3, f64) -> Option<TriangleHit>;
 
-fn fan(offset: f64) -> (DVec3, Vec<DVec3>) {
+/// The 7-triangle fan around its centre c, moved by `offset` along (1, 1, 1).
+pub(crate) fn fan(offset: f64) -> (DVec3, Vec<DVec3>) {
     let shift = DVec3::splat(offset);
     let c = DVec3::new(0.123_456_7, 0.765_432_1, 0.314_159_2) + shift;
     let rim = (0..7)
@@ -27,19 +28,31 @@ fn fan(offset: f64) -> (DVec3, Vec<DVec3>) {
     (c, rim)
 }
 
+/// How rays are shot at the fan's shared edges and vertex.
+pub(crate) struct Shots {
+    /// The eye of the edge rays, as an offset from the fan's centre.
+    pub(crate) eye: DVec3,
+    /// Rays per shared edge, at evenly spaced points from the centre to the rim.
+    pub(crate) per_edge: usize,
+    /// Rays at the shared vertex, from points on a helix around it.
+    pub(crate) at_vertex: usize,
+    /// The helix's angle step.
+    pub(crate) step: f64,
+}
+
 /// (edge cracks, rays; vertex cracks, rays) for one test at one offset.
-fn cracks(test: Test, offset: f64) -> (usize, usize, usize, usize) {
+pub(crate) fn cracks(test: Test, offset: f64, shots: &Shots) -> (usize, usize, usize, usize) {
     let (c, rim) = fan(offset);
     let hits = |r: &Ray| {
         (0..rim.len())
             .filter(|&i| test(r, c, rim[i], rim[(i + 1) % rim.len()], 0.0).is_some())
             .count()
     };
-    let eye = c + DVec3::new(0.3, -0.2, 5.0);
+    let eye = c + shots.eye;
     let (mut edge, mut edge_n) = (0, 0);
     for e in &rim {
-        for k in 1..400 {
-            let target = c + (k as f64 / 400.0) * (*e - c);
+        for k in 1..shots.per_edge {
+            let target = c + (k as f64 / shots.per_edge as f64) * (*e - c);
             if let Ok(r) = Ray::new(eye, target - eye) {
                 edge += (hits(&r) == 0) as usize;
                 edge_n += 1;
@@ -47,8 +60,8 @@ fn cracks(test: Test, offset: f64) -> (usize, usize, usize, usize) {
         }
     }
     let (mut vertex, mut vertex_n) = (0, 0);
-    for k in 0..1000 {
-        let a = k as f64 * 0.002;
+    for k in 0..shots.at_vertex {
+        let a = k as f64 * shots.step;
         let o = c + DVec3::new(a.cos() * 3.0, a.sin() * 3.0, 4.0 + a);
         if let Ok(r) = Ray::new(o, c - o) {
             vertex += (hits(&r) == 0) as usize;
@@ -122,7 +135,13 @@ pub fn study(reps: usize) -> Table {
     .enumerate()
     {
         for &offset in &OFFSETS {
-            let (e, en, v, vn) = cracks(*f, offset);
+            let shots = Shots {
+                eye: DVec3::new(0.3, -0.2, 5.0),
+                per_edge: 400,
+                at_vertex: 1000,
+                step: 0.002,
+            };
+            let (e, en, v, vn) = cracks(*f, offset, &shots);
             t.push(vec![
                 (*name).into(),
                 offset.max(1.0).into(),
@@ -133,30 +152,24 @@ pub fn study(reps: usize) -> Table {
             ]);
         }
     }
-    t.charts.push(Chart {
-        title: "cracks at the shared edges against the fan's distance",
-        x: "offset",
-        y: "edge_crack_rate",
-        series: &["method"],
-        log_x: true,
-        log_y: false,
-        pareto: false,
-        floors: vec![],
-        worst_per_series: false,
-        only: None,
-    });
-    t.charts.push(Chart {
-        title: "cracks at the shared vertex against cost",
-        x: "ns_test",
-        y: "vertex_crack_rate",
-        series: &["method"],
-        log_x: false,
-        log_y: false,
-        pareto: true,
-        floors: vec![],
-        worst_per_series: true,
-        only: None,
-    });
+    t.charts.push(
+        Chart::new(
+            "cracks at the shared edges against the fan's distance",
+            "offset",
+            "edge_crack_rate",
+            &["method"],
+        )
+        .log(true, false),
+    );
+    t.charts.push(
+        Chart::new(
+            "cracks at the shared vertex against cost",
+            "ns_test",
+            "vertex_crack_rate",
+            &["method"],
+        )
+        .pareto(),
+    );
     let edge = t.numbers("edge_crack_rate");
     let vertex = t.numbers("vertex_crack_rate");
     let m = OFFSETS.len();
