@@ -720,376 +720,20 @@ impl SceneSpec {
                 ),
             ));
         }
-        let mut names = Vec::new();
-        let mut materials = Vec::new();
-        for (name, m) in &self.materials {
-            let loc = format!("materials.{name}");
-            let local = Material::new(m.ka, m.kd, m.ks, m.exponent)
-                .map_err(|e| relocate(loc.clone(), e))?;
-            let color = m.color.rgb();
-            if color
-                .iter()
-                .any(|c| !(c.is_finite() && (0.0..=1.0).contains(c)))
-            {
-                let c = components(&color);
-                return Err(invalid(
-                    loc,
-                    bi(
-                        format!("color = {}: expected values in [0, 1]", c.en),
-                        format!("color = {}: esperados valores em [0, 1]", c.pt),
-                    ),
-                ));
-            }
-            for (field, v) in [("mirror", m.mirror), ("transparency", m.transparency)] {
-                if !(v.is_finite() && (0.0..=1.0).contains(&v)) {
-                    return Err(invalid(
-                        format!("{loc}.{field}"),
-                        Texts::by(|l| {
-                            format!(
-                                "= {} ({})",
-                                l.num(v),
-                                l.pick("expected a weight in [0, 1]", "esperado um peso em [0, 1]")
-                            )
-                        }),
-                    ));
-                }
-            }
-            if m.mirror + m.transparency > 1.0 {
-                return Err(invalid(
-                    loc,
-                    bi(
-                        "mirror + transparency > 1 would create light",
-                        "mirror + transparency > 1 criaria luz",
-                    ),
-                ));
-            }
-            if !(m.ior.is_finite() && m.ior > 0.0) {
-                return Err(invalid(
-                    format!("{loc}.ior"),
-                    Texts::by(|l| {
-                        format!(
-                            "= {} ({} n > 0)",
-                            l.num(m.ior),
-                            l.pick("expected", "esperado")
-                        )
-                    }),
-                ));
-            }
-            names.push(name.clone());
-            materials.push(TraceMaterial {
-                name: name.clone(),
-                color,
-                local,
-                model: m.model,
-                mirror: m.mirror,
-                transparency: m.transparency,
-                ior: m.ior,
-                fresnel: m.fresnel,
-            });
-        }
-        let find = |loc: &str, name: &str| -> Result<usize> {
-            names.iter().position(|n| n == name).ok_or_else(|| {
-                invalid(
-                    format!("{loc}.material"),
-                    bi(
-                        format!("{name:?} is not defined (materials: {})", names.join(", ")),
-                        format!(
-                            "{name:?} não está definido (materiais: {})",
-                            names.join(", ")
-                        ),
-                    ),
-                )
-            })
-        };
-        let mut lights = Vec::new();
-        for (k, l) in self.lights.iter().enumerate() {
-            let loc = format!("lights[{k}]");
-            let samples = match l {
-                LightSpec::Rect { samples, .. } | LightSpec::Disc { samples, .. } => *samples,
-                _ => 1,
-            };
-            if !(1..=4096).contains(&samples) {
-                return Err(invalid(
-                    format!("{loc}.samples"),
-                    bi(
-                        format!("= {samples} (expected 1 to 4096)"),
-                        format!("= {samples} (esperado de 1 a 4096)"),
-                    ),
-                ));
-            }
-            let wrap = |e: Error| relocate(loc.clone(), e);
-            lights.push(match l {
-                LightSpec::Point {
-                    position,
-                    intensity,
-                    attenuation,
-                } => {
-                    let (s, c) = intensity_rgb(intensity, &loc)?;
-                    TraceLight::Single(
-                        crate::light::Light::Point(
-                            PointLight::new(*position, s, *attenuation).map_err(wrap)?,
-                        ),
-                        c,
-                    )
-                }
-                LightSpec::Distant {
-                    direction,
-                    intensity,
-                } => {
-                    let (s, c) = intensity_rgb(intensity, &loc)?;
-                    TraceLight::Single(
-                        crate::light::Light::Distant(
-                            DistantLight::new(*direction, s).map_err(wrap)?,
-                        ),
-                        c,
-                    )
-                }
-                LightSpec::Spot {
-                    position,
-                    axis,
-                    aperture,
-                    exponent,
-                    intensity,
-                    attenuation,
-                } => {
-                    let (s, c) = intensity_rgb(intensity, &loc)?;
-                    let spot = SpotLight::new(
-                        *position,
-                        *axis,
-                        aperture.to_radians(),
-                        *exponent,
-                        s,
-                        *attenuation,
-                    )
-                    .map_err(wrap)?;
-                    TraceLight::Single(crate::light::Light::Spot(spot), c)
-                }
-                LightSpec::Rect {
-                    corner,
-                    edge_u,
-                    edge_v,
-                    intensity,
-                    samples,
-                    attenuation,
-                } => {
-                    let (s, c) = intensity_rgb(intensity, &loc)?;
-                    let shape = AreaShape::Rectangle {
-                        corner: *corner,
-                        edge_u: *edge_u,
-                        edge_v: *edge_v,
-                    };
-                    let area = AreaLight::new(shape, s, *attenuation).map_err(wrap)?;
-                    TraceLight::Area(area.point_lights(*samples, k as u64).map_err(wrap)?, c)
-                }
-                LightSpec::Disc {
-                    center,
-                    normal,
-                    radius,
-                    intensity,
-                    samples,
-                    attenuation,
-                } => {
-                    let (s, c) = intensity_rgb(intensity, &loc)?;
-                    let shape = AreaShape::Disc {
-                        center: *center,
-                        normal: *normal,
-                        radius: *radius,
-                    };
-                    let area = AreaLight::new(shape, s, *attenuation).map_err(wrap)?;
-                    TraceLight::Area(area.point_lights(*samples, k as u64).map_err(wrap)?, c)
-                }
-            });
-        }
+        let materials = self
+            .materials
+            .iter()
+            .map(|(name, m)| m.build(name))
+            .collect::<Result<Vec<_>>>()?;
+        let lights = self
+            .lights
+            .iter()
+            .enumerate()
+            .map(|(k, l)| l.build(k))
+            .collect::<Result<Vec<_>>>()?;
         let mut objects = Vec::new();
         for (k, o) in self.objects.iter().enumerate() {
-            let loc = format!("objects[{k}]");
-            let wrap = |e: Error| relocate(loc.clone(), e);
-            let bx = |b: &Option<BoxSpec>, field: &str| -> Result<Option<(DVec3, DVec3)>> {
-                match b {
-                    None => Ok(None),
-                    Some(b)
-                        if b.min.is_finite() && b.max.is_finite() && b.min.cmple(b.max).all() =>
-                    {
-                        Ok(Some((b.min, b.max)))
-                    }
-                    Some(_) => Err(invalid(
-                        format!("{loc}.{field}"),
-                        bi("expected finite min ≤ max", "esperados min ≤ max finitos"),
-                    )),
-                }
-            };
-            if let ObjectSpec::Mesh {
-                obj,
-                material,
-                scale,
-                translate,
-                smooth,
-            } = o
-            {
-                let m = find(&loc, material)?;
-                let text = meshes.get(obj).ok_or_else(|| {
-                    invalid(
-                        format!("{loc}.obj"),
-                        bi(
-                            format!("{obj:?} was not loaded (read the file and pass its text)"),
-                            format!("{obj:?} não foi carregado (leia o arquivo e passe seu texto)"),
-                        ),
-                    )
-                })?;
-                for shape in mesh_shapes(text, *scale, *translate, *smooth)
-                    .map_err(|e| relocate(format!("{loc}.obj"), e))?
-                {
-                    objects.push(Object { shape, material: m });
-                }
-                continue;
-            }
-            let (shape, material) = match o {
-                ObjectSpec::Sphere {
-                    center,
-                    radius,
-                    material,
-                } => (
-                    Shape::Sphere(Sphere::new(*center, *radius).map_err(wrap)?),
-                    find(&loc, material)?,
-                ),
-                ObjectSpec::Plane {
-                    point,
-                    normal,
-                    material,
-                    bounds,
-                    checker,
-                } => {
-                    let n = crate::error::unit("normal", *normal).map_err(wrap)?;
-                    if !point.is_finite() {
-                        return Err(invalid(
-                            format!("{loc}.point"),
-                            bi(
-                                "expected finite coordinates",
-                                "esperadas coordenadas finitas",
-                            ),
-                        ));
-                    }
-                    let checker = match checker {
-                        None => None,
-                        Some(c) => {
-                            if !(c.size.is_finite() && c.size > 0.0) {
-                                return Err(invalid(
-                                    format!("{loc}.checker.size"),
-                                    Texts::by(|l| {
-                                        format!(
-                                            "= {} ({} > 0)",
-                                            l.num(c.size),
-                                            l.pick("expected", "esperado")
-                                        )
-                                    }),
-                                ));
-                            }
-                            Some((find(&format!("{loc}.checker"), &c.material)?, c.size))
-                        }
-                    };
-                    (
-                        Shape::Plane {
-                            point: *point,
-                            normal: n,
-                            bounds: bx(bounds, "bounds")?,
-                            checker,
-                        },
-                        find(&loc, material)?,
-                    )
-                }
-                ObjectSpec::Triangle { a, b, c, material } => {
-                    if (*b - *a).cross(*c - *a).length_squared() == 0.0
-                        || !(a.is_finite() && b.is_finite() && c.is_finite())
-                    {
-                        return Err(invalid(
-                            loc,
-                            bi(
-                                "the triangle is degenerate (zero area) or not finite",
-                                "o triângulo é degenerado (área zero) ou não finito",
-                            ),
-                        ));
-                    }
-                    (Shape::Triangle([*a, *b, *c]), find(&loc, material)?)
-                }
-                ObjectSpec::Quadric {
-                    shape,
-                    center,
-                    size,
-                    q,
-                    clip,
-                    material,
-                } => {
-                    let quadric = match (q, shape.as_deref()) {
-                        (Some(q), _) => {
-                            let arr: [f64; 16] = q.as_slice().try_into().map_err(|_| {
-                                invalid(
-                                    format!("{loc}.q"),
-                                    bi(
-                                        format!("has {} numbers (expected 16)", q.len()),
-                                        format!("tem {} números (esperados 16)", q.len()),
-                                    ),
-                                )
-                            })?;
-                            Quadric::new(DMat4::from_cols_array(&arr).transpose()).map_err(wrap)?
-                        }
-                        (None, Some(name)) => {
-                            let s = |i: usize| size.get(i).copied().unwrap_or(1.0);
-                            match name {
-                                "sphere" => Quadric::sphere(*center, s(0)),
-                                "ellipsoid" => Quadric::ellipsoid(*center, DVec3::new(s(0), s(1), s(2))),
-                                "cylinder" => Quadric::cylinder(*center, s(0)),
-                                "cone" => Quadric::cone(*center, s(0).to_radians()),
-                                "paraboloid" => Quadric::paraboloid(*center, s(0)),
-                                "hyperboloid" => Quadric::hyperboloid(*center, s(0), s(1)),
-                                other => {
-                                    return Err(invalid(
-                                        format!("{loc}.shape"),
-                                        bi(
-                                            format!("{other:?} is unknown (sphere, ellipsoid, cylinder, cone, paraboloid, hyperboloid)"),
-                                            format!("{other:?} é desconhecida (sphere, ellipsoid, cylinder, cone, paraboloid, hyperboloid)"),
-                                        ),
-                                    ));
-                                }
-                            }
-                            .map_err(wrap)?
-                        }
-                        (None, None) => {
-                            return Err(invalid(
-                                loc,
-                                bi(
-                                    "a quadric needs \"shape\" or \"q\"",
-                                    "uma quádrica precisa de \"shape\" ou \"q\"",
-                                ),
-                            ));
-                        }
-                    };
-                    (
-                        Shape::Quadric(quadric, bx(clip, "clip")?),
-                        find(&loc, material)?,
-                    )
-                }
-                ObjectSpec::Torus {
-                    center,
-                    major,
-                    minor,
-                    material,
-                } => {
-                    let big = crate::error::positive("major", *major).map_err(wrap)?;
-                    let small = crate::error::positive("minor", *minor).map_err(wrap)?;
-                    if small >= big || !center.is_finite() {
-                        return Err(invalid(
-                            loc,
-                            bi(
-                                "expected a finite centre and minor < major",
-                                "esperados um centro finito e minor < major",
-                            ),
-                        ));
-                    }
-                    (Shape::Torus(*center, big, small), find(&loc, material)?)
-                }
-                ObjectSpec::Mesh { .. } => unreachable!("meshes are expanded above"),
-            };
-            objects.push(Object { shape, material });
+            o.build(&format!("objects[{k}]"), &materials, meshes, &mut objects)?;
         }
         let colour = |c: &Color, loc: &str| -> Result<[f64; 3]> {
             let v = c.rgb();
@@ -1116,5 +760,430 @@ impl SceneSpec {
             index: ObjectIndex::new(&objects, BVH_FROM),
             objects,
         })
+    }
+}
+
+impl MaterialSpec {
+    /// The material named `name`, checked: k in [0, 1] and exponent ≥ 0 (the local model's),
+    /// a colour in [0, 1], mirror and transparency weights in [0, 1] whose sum is at most 1,
+    /// ior > 0. Errors name `materials.NAME` and the field.
+    fn build(&self, name: &str) -> Result<TraceMaterial> {
+        let m = self;
+        let loc = format!("materials.{name}");
+        let local =
+            Material::new(m.ka, m.kd, m.ks, m.exponent).map_err(|e| relocate(loc.clone(), e))?;
+        let color = m.color.rgb();
+        if color
+            .iter()
+            .any(|c| !(c.is_finite() && (0.0..=1.0).contains(c)))
+        {
+            let c = components(&color);
+            return Err(invalid(
+                loc,
+                bi(
+                    format!("color = {}: expected values in [0, 1]", c.en),
+                    format!("color = {}: esperados valores em [0, 1]", c.pt),
+                ),
+            ));
+        }
+        for (field, v) in [("mirror", m.mirror), ("transparency", m.transparency)] {
+            if !(v.is_finite() && (0.0..=1.0).contains(&v)) {
+                return Err(invalid(
+                    format!("{loc}.{field}"),
+                    Texts::by(|l| {
+                        format!(
+                            "= {} ({})",
+                            l.num(v),
+                            l.pick("expected a weight in [0, 1]", "esperado um peso em [0, 1]")
+                        )
+                    }),
+                ));
+            }
+        }
+        if m.mirror + m.transparency > 1.0 {
+            return Err(invalid(
+                loc,
+                bi(
+                    "mirror + transparency > 1 would create light",
+                    "mirror + transparency > 1 criaria luz",
+                ),
+            ));
+        }
+        if !(m.ior.is_finite() && m.ior > 0.0) {
+            return Err(invalid(
+                format!("{loc}.ior"),
+                Texts::by(|l| {
+                    format!(
+                        "= {} ({} n > 0)",
+                        l.num(m.ior),
+                        l.pick("expected", "esperado")
+                    )
+                }),
+            ));
+        }
+        Ok(TraceMaterial {
+            name: name.to_string(),
+            color,
+            local,
+            model: m.model,
+            mirror: m.mirror,
+            transparency: m.transparency,
+            ior: m.ior,
+            fresnel: m.fresnel,
+        })
+    }
+}
+
+impl LightSpec {
+    /// Light k of the scene, checked (samples from 1 to 4096, and each light's own
+    /// preconditions); an extended source becomes its sample points, seeded by k. Errors name
+    /// `lights[k]`.
+    fn build(&self, k: usize) -> Result<TraceLight> {
+        let l = self;
+        let loc = format!("lights[{k}]");
+        let samples = match l {
+            LightSpec::Rect { samples, .. } | LightSpec::Disc { samples, .. } => *samples,
+            _ => 1,
+        };
+        if !(1..=4096).contains(&samples) {
+            return Err(invalid(
+                format!("{loc}.samples"),
+                bi(
+                    format!("= {samples} (expected 1 to 4096)"),
+                    format!("= {samples} (esperado de 1 a 4096)"),
+                ),
+            ));
+        }
+        let wrap = |e: Error| relocate(loc.clone(), e);
+        Ok(match l {
+            LightSpec::Point {
+                position,
+                intensity,
+                attenuation,
+            } => {
+                let (s, c) = intensity_rgb(intensity, &loc)?;
+                TraceLight::Single(
+                    crate::light::Light::Point(
+                        PointLight::new(*position, s, *attenuation).map_err(wrap)?,
+                    ),
+                    c,
+                )
+            }
+            LightSpec::Distant {
+                direction,
+                intensity,
+            } => {
+                let (s, c) = intensity_rgb(intensity, &loc)?;
+                TraceLight::Single(
+                    crate::light::Light::Distant(DistantLight::new(*direction, s).map_err(wrap)?),
+                    c,
+                )
+            }
+            LightSpec::Spot {
+                position,
+                axis,
+                aperture,
+                exponent,
+                intensity,
+                attenuation,
+            } => {
+                let (s, c) = intensity_rgb(intensity, &loc)?;
+                let spot = SpotLight::new(
+                    *position,
+                    *axis,
+                    aperture.to_radians(),
+                    *exponent,
+                    s,
+                    *attenuation,
+                )
+                .map_err(wrap)?;
+                TraceLight::Single(crate::light::Light::Spot(spot), c)
+            }
+            LightSpec::Rect {
+                corner,
+                edge_u,
+                edge_v,
+                intensity,
+                samples,
+                attenuation,
+            } => {
+                let (s, c) = intensity_rgb(intensity, &loc)?;
+                let shape = AreaShape::Rectangle {
+                    corner: *corner,
+                    edge_u: *edge_u,
+                    edge_v: *edge_v,
+                };
+                let area = AreaLight::new(shape, s, *attenuation).map_err(wrap)?;
+                TraceLight::Area(area.point_lights(*samples, k as u64).map_err(wrap)?, c)
+            }
+            LightSpec::Disc {
+                center,
+                normal,
+                radius,
+                intensity,
+                samples,
+                attenuation,
+            } => {
+                let (s, c) = intensity_rgb(intensity, &loc)?;
+                let shape = AreaShape::Disc {
+                    center: *center,
+                    normal: *normal,
+                    radius: *radius,
+                };
+                let area = AreaLight::new(shape, s, *attenuation).map_err(wrap)?;
+                TraceLight::Area(area.point_lights(*samples, k as u64).map_err(wrap)?, c)
+            }
+        })
+    }
+}
+
+/// The built materials, found by name.
+struct Materials<'a>(&'a [TraceMaterial]);
+
+impl Materials<'_> {
+    /// The index of the material called `name`; the error names `LOC.material` and lists the
+    /// defined ones.
+    fn find(&self, loc: &str, name: &str) -> Result<usize> {
+        self.0.iter().position(|m| m.name == name).ok_or_else(|| {
+            let names = self
+                .0
+                .iter()
+                .map(|m| m.name.as_str())
+                .collect::<Vec<_>>()
+                .join(", ");
+            invalid(
+                format!("{loc}.material"),
+                bi(
+                    format!("{name:?} is not defined (materials: {names})"),
+                    format!("{name:?} não está definido (materiais: {names})"),
+                ),
+            )
+        })
+    }
+}
+
+/// A `bounds` or `clip` box, checked: finite, min ≤ max. The error names `LOC.FIELD`.
+fn clip_box(b: &Option<BoxSpec>, loc: &str, field: &str) -> Result<Option<(DVec3, DVec3)>> {
+    match b {
+        None => Ok(None),
+        Some(b) if b.min.is_finite() && b.max.is_finite() && b.min.cmple(b.max).all() => {
+            Ok(Some((b.min, b.max)))
+        }
+        Some(_) => Err(invalid(
+            format!("{loc}.{field}"),
+            bi("expected finite min ≤ max", "esperados min ≤ max finitos"),
+        )),
+    }
+}
+
+impl ObjectSpec {
+    /// Builds the object at `loc` (`objects[k]`) into `objects`: one object, or a mesh's
+    /// triangles (its OBJ text from `meshes`). Checks each kind's preconditions (a radius > 0, a
+    /// unit-able normal, a triangle with area, a valid Q, R > r > 0, a known material). Errors
+    /// name `loc` and the field.
+    fn build(
+        &self,
+        loc: &str,
+        materials: &[TraceMaterial],
+        meshes: &BTreeMap<String, String>,
+        objects: &mut Vec<Object>,
+    ) -> Result<()> {
+        let materials = Materials(materials);
+        let o = self;
+        let wrap = |e: Error| relocate(loc.to_string(), e);
+        let bx = |b: &Option<BoxSpec>, field: &str| clip_box(b, loc, field);
+        if let ObjectSpec::Mesh {
+            obj,
+            material,
+            scale,
+            translate,
+            smooth,
+        } = o
+        {
+            let m = materials.find(loc, material)?;
+            let text = meshes.get(obj).ok_or_else(|| {
+                invalid(
+                    format!("{loc}.obj"),
+                    bi(
+                        format!("{obj:?} was not loaded (read the file and pass its text)"),
+                        format!("{obj:?} não foi carregado (leia o arquivo e passe seu texto)"),
+                    ),
+                )
+            })?;
+            for shape in mesh_shapes(text, *scale, *translate, *smooth)
+                .map_err(|e| relocate(format!("{loc}.obj"), e))?
+            {
+                objects.push(Object { shape, material: m });
+            }
+            return Ok(());
+        }
+        let (shape, material) = match o {
+            ObjectSpec::Sphere {
+                center,
+                radius,
+                material,
+            } => (
+                Shape::Sphere(Sphere::new(*center, *radius).map_err(wrap)?),
+                materials.find(loc, material)?,
+            ),
+            ObjectSpec::Plane {
+                point,
+                normal,
+                material,
+                bounds,
+                checker,
+            } => {
+                let n = crate::error::unit("normal", *normal).map_err(wrap)?;
+                if !point.is_finite() {
+                    return Err(invalid(
+                        format!("{loc}.point"),
+                        bi(
+                            "expected finite coordinates",
+                            "esperadas coordenadas finitas",
+                        ),
+                    ));
+                }
+                let checker = match checker {
+                    None => None,
+                    Some(c) => {
+                        if !(c.size.is_finite() && c.size > 0.0) {
+                            return Err(invalid(
+                                format!("{loc}.checker.size"),
+                                Texts::by(|l| {
+                                    format!(
+                                        "= {} ({} > 0)",
+                                        l.num(c.size),
+                                        l.pick("expected", "esperado")
+                                    )
+                                }),
+                            ));
+                        }
+                        Some((
+                            materials.find(&format!("{loc}.checker"), &c.material)?,
+                            c.size,
+                        ))
+                    }
+                };
+                (
+                    Shape::Plane {
+                        point: *point,
+                        normal: n,
+                        bounds: bx(bounds, "bounds")?,
+                        checker,
+                    },
+                    materials.find(loc, material)?,
+                )
+            }
+            ObjectSpec::Triangle { a, b, c, material } => {
+                if (*b - *a).cross(*c - *a).length_squared() == 0.0
+                    || !(a.is_finite() && b.is_finite() && c.is_finite())
+                {
+                    return Err(invalid(
+                        loc.into(),
+                        bi(
+                            "the triangle is degenerate (zero area) or not finite",
+                            "o triângulo é degenerado (área zero) ou não finito",
+                        ),
+                    ));
+                }
+                (
+                    Shape::Triangle([*a, *b, *c]),
+                    materials.find(loc, material)?,
+                )
+            }
+            ObjectSpec::Quadric {
+                shape,
+                center,
+                size,
+                q,
+                clip,
+                material,
+            } => {
+                let quadric = quadric_of(shape.as_deref(), *center, size, q.as_deref(), loc)?;
+                (
+                    Shape::Quadric(quadric, bx(clip, "clip")?),
+                    materials.find(loc, material)?,
+                )
+            }
+            ObjectSpec::Torus {
+                center,
+                major,
+                minor,
+                material,
+            } => {
+                let big = crate::error::positive("major", *major).map_err(wrap)?;
+                let small = crate::error::positive("minor", *minor).map_err(wrap)?;
+                if small >= big || !center.is_finite() {
+                    return Err(invalid(
+                        loc.into(),
+                        bi(
+                            "expected a finite centre and minor < major",
+                            "esperados um centro finito e minor < major",
+                        ),
+                    ));
+                }
+                (
+                    Shape::Torus(*center, big, small),
+                    materials.find(loc, material)?,
+                )
+            }
+            ObjectSpec::Mesh { .. } => unreachable!("meshes are expanded above"),
+        };
+        objects.push(Object { shape, material });
+        Ok(())
+    }
+}
+
+/// The quadric of a `quadric` object: its 16 coefficients `q` row by row, or a named `shape`
+/// with `center` and `size` (defaults 1). Errors name `LOC.q` or `LOC.shape`.
+fn quadric_of(
+    shape: Option<&str>,
+    center: DVec3,
+    size: &[f64],
+    q: Option<&[f64]>,
+    loc: &str,
+) -> Result<Quadric> {
+    match (q, shape) {
+        (Some(q), _) => {
+            let arr: [f64; 16] = q.try_into().map_err(|_| {
+                invalid(
+                    format!("{loc}.q"),
+                    bi(
+                        format!("has {} numbers (expected 16)", q.len()),
+                        format!("tem {} números (esperados 16)", q.len()),
+                    ),
+                )
+            })?;
+            Quadric::new(DMat4::from_cols_array(&arr).transpose())
+                .map_err(|e| relocate(loc.to_string(), e))
+        }
+        (None, Some(name)) => {
+            let s = |i: usize| size.get(i).copied().unwrap_or(1.0);
+            match name {
+                    "sphere" => Quadric::sphere(center, s(0)),
+                    "ellipsoid" => Quadric::ellipsoid(center, DVec3::new(s(0), s(1), s(2))),
+                    "cylinder" => Quadric::cylinder(center, s(0)),
+                    "cone" => Quadric::cone(center, s(0).to_radians()),
+                    "paraboloid" => Quadric::paraboloid(center, s(0)),
+                    "hyperboloid" => Quadric::hyperboloid(center, s(0), s(1)),
+                    other => {
+                        return Err(invalid(
+                            format!("{loc}.shape"),
+                            bi(
+                                format!("{other:?} is unknown (sphere, ellipsoid, cylinder, cone, paraboloid, hyperboloid)"),
+                                format!("{other:?} é desconhecida (sphere, ellipsoid, cylinder, cone, paraboloid, hyperboloid)"),
+                            ),
+                        ));
+                    }
+                }
+                .map_err(|e| relocate(loc.to_string(), e))
+        }
+        (None, None) => Err(invalid(
+            loc.into(),
+            bi(
+                "a quadric needs \"shape\" or \"q\"",
+                "uma quádrica precisa de \"shape\" ou \"q\"",
+            ),
+        )),
     }
 }
