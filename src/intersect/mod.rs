@@ -15,14 +15,18 @@
 
 pub mod bvh;
 pub mod implicit;
+pub mod interval;
 pub mod plane;
 pub mod quadric;
 pub mod sphere;
+pub mod surface;
 pub mod triangle;
 
 use crate::error::{Error, Result};
 use glam::DVec3;
 use serde::Serialize;
+
+pub use interval::Interval;
 
 /// A ray P(t) = origin + t·direction, t ≥ 0 ahead of the origin.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -123,6 +127,28 @@ impl Hit {
             normal: if front_face { n } else { -n },
             front_face,
         })
+    }
+}
+
+/// The one place where a secondary ray (reflected, refracted or towards a light) starts: at
+/// surface point P moved off the surface along `side`, the unit normal on the side the ray
+/// leaves by, by 10⁻⁷ (1 + |P|∞), then along `direction`. The offset grows with |P| so that it
+/// stays above the rounding of P's coordinates; with it a secondary ray needs no epsilon on t
+/// and a surface does not shadow itself (as pbrt-v4's `SpawnRay`, with a fixed relative bound
+/// where pbrt carries the error of each hit).
+///
+/// ```
+/// use luz::intersect::spawn_ray;
+/// use glam::DVec3;
+/// let r = spawn_ray(DVec3::new(0.0, 1.0, 0.0), DVec3::Y, DVec3::X);
+/// assert_eq!(r.origin, DVec3::new(0.0, 1.0 + 2e-7, 0.0));
+/// assert_eq!(r.direction, DVec3::X);
+/// ```
+#[must_use]
+pub fn spawn_ray(point: DVec3, side: DVec3, direction: DVec3) -> Ray {
+    Ray {
+        origin: point + side * (1e-7 * (1.0 + point.abs().max_element())),
+        direction,
     }
 }
 

@@ -4,17 +4,18 @@
 
 use super::{Event, RayCounts, Recorder};
 use crate::error::Result;
+use crate::intersect::surface::Surface;
 use crate::report::{Lang, Solution, Step, Value, Work, formula};
-use crate::trace::scene::{Scene, Shape};
+use crate::trace::scene::Scene;
 
 /// What the explanation calls an object of this shape.
-fn shape_name(shape: &Shape, lang: Lang) -> &'static str {
-    match shape {
-        Shape::Sphere(_) => lang.pick("sphere", "a esfera"),
-        Shape::Plane { .. } => lang.pick("plane", "o plano"),
-        Shape::Triangle(_) | Shape::SmoothTriangle(..) => lang.pick("triangle", "o triângulo"),
-        Shape::Quadric(..) => lang.pick("quadric", "a quádrica"),
-        Shape::Torus(..) => lang.pick("torus", "o toro"),
+fn shape_name(surface: &Surface, lang: Lang) -> &'static str {
+    match surface {
+        Surface::Sphere(_) => lang.pick("sphere", "a esfera"),
+        Surface::Plane { .. } => lang.pick("plane", "o plano"),
+        Surface::Triangle(_) | Surface::SmoothTriangle(..) => lang.pick("triangle", "o triângulo"),
+        Surface::Quadric(..) => lang.pick("quadric", "a quádrica"),
+        Surface::Torus(..) => lang.pick("torus", "o toro"),
     }
 }
 
@@ -47,7 +48,7 @@ impl Recorder for Explanation {
             }
             Event::Hit {
                 object,
-                shape,
+                surface,
                 material,
                 t,
                 point,
@@ -56,7 +57,7 @@ impl Recorder for Explanation {
             } => Step::new(format!(
                 "{} {} {object} ({material}) {} t = {}, P = {}, N = {}{}",
                 lang.pick("hit", "atinge"),
-                shape_name(shape, lang),
+                shape_name(surface, lang),
                 lang.pick("at", "em"),
                 w.num(t),
                 w.vec3(point),

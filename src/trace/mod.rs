@@ -17,26 +17,28 @@
 //! 1e-7 (1 + |P|∞): never a bare epsilon on t, so surfaces do not shadow themselves.
 //!
 //! Pixels are sampled on an S × S stratified grid (jitter from a SplitMix64 stream seeded by the
-//! pixel's index), so the image does not depend on how rows are shared among threads. There is
-//! no acceleration structure: every ray tests every object, which the shipped scenes afford.
+//! pixel's index), so the image does not depend on how rows are shared among threads.
+//!
+//! Rays find objects through [`scene::Scene`]'s index: the unbounded surfaces (planes,
+//! unclipped quadrics) are tested by every ray, the bounded ones in a flat list up to
+//! [`scene::BVH_FROM`] − 1 of them and through a BVH ([`crate::intersect::bvh`]) from there.
+//! Each test is the surface's t-only [`Surface::basic_intersect`]; the hit record is built
+//! once, for the nearest ([`Surface::interaction`]).
 
 pub mod explain;
 pub mod scene;
 
 use crate::error::Result;
 use crate::image::Image;
-use crate::intersect::Ray;
-use crate::intersect::implicit::{Outcome, SphereTracing, sphere_trace, torus_distance};
-use crate::intersect::plane::{PlaneIntersection, intersect_plane};
-use crate::intersect::sphere::SphereMethod;
-use crate::intersect::triangle::watertight;
+use crate::intersect::surface::Surface;
+use crate::intersect::{Interval, Ray, spawn_ray};
 use crate::light::Incidence;
 use crate::local::{self, LightTerm};
 use crate::optics::{self, Refraction};
 use crate::rng::SplitMix64;
 use glam::DVec3;
 use rayon::prelude::*;
-use scene::{Scene, Shape, TraceLight};
+use scene::{Scene, TraceLight};
 use serde::Serialize;
 
 /// Counts of the rays cast, by kind.
@@ -102,17 +104,6 @@ struct SurfaceHit {
     material: usize,
 }
 
-/// Where a secondary ray starts: P moved off the surface along `side` (a unit normal).
-fn offset(p: DVec3, side: DVec3) -> DVec3 {
-    p + side * (1e-7 * (1.0 + p.abs().max_element()))
-}
-
-const TORUS_TRACING: SphereTracing = SphereTracing {
-    t_max: 1e4,
-    epsilon: 1e-9,
-    max_steps: 1000,
-};
-
 fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
 }
@@ -133,7 +124,7 @@ pub(crate) enum Event<'a> {
     /// The nearest hit.
     Hit {
         object: usize,
-        shape: &'a Shape,
+        surface: &'a Surface,
         material: &'a str,
         t: f64,
         point: DVec3,
@@ -180,129 +171,31 @@ impl Recorder for () {
 }
 
 impl Scene {
-    fn intersect_object(&self, k: usize, ray: &Ray, t_min: f64, t_max: f64) -> Option<SurfaceHit> {
-        let o = &self.objects[k];
-        let hit = match &o.shape {
-            Shape::Sphere(s) => s.intersect(ray, t_min, SphereMethod::Robust),
-            Shape::Plane {
-                point,
-                normal,
-                bounds,
-                ..
-            } => match intersect_plane(ray, *point, *normal, t_min).ok()? {
-                PlaneIntersection::Hit(h) => match bounds {
-                    Some((lo, hi)) if !(h.point.cmpge(*lo).all() && h.point.cmple(*hi).all()) => {
-                        None
-                    }
-                    _ => Some(h),
-                },
-                _ => None,
-            },
-            Shape::Triangle([a, b, c]) => watertight(ray, *a, *b, *c, t_min).map(|h| h.hit),
-            Shape::SmoothTriangle([a, b, c], normals) => {
-                let h = watertight(ray, *a, *b, *c, t_min)?;
-                // Phong shading (§6.6): the normal interpolated from the vertices'.
-                let n = crate::shading::phong_normal(h.barycentric, *normals).ok()?;
-                crate::intersect::Hit::new(ray, h.t, n).ok()
-            }
-            Shape::Quadric(q, clip) => q.intersect(ray, t_min, t_max, *clip),
-            Shape::Torus(c, big, small) => {
-                let local = Ray {
-                    origin: ray.origin - *c,
-                    direction: ray.direction,
-                };
-                match sphere_trace(
-                    &local,
-                    |p| torus_distance(p, *big, *small),
-                    t_min,
-                    &TORUS_TRACING,
-                )
-                .ok()?
-                {
-                    Outcome::Hit { hit, .. } => crate::intersect::Hit::new(
-                        ray,
-                        hit.t,
-                        crate::intersect::implicit::torus_gradient(hit.point, *big, *small),
-                    )
-                    .ok(),
-                    _ => None,
-                }
-            }
-        }?;
-        if !(hit.t > t_min && hit.t < t_max) {
-            return None;
-        }
-        Some(self.surface_hit(k, hit))
-    }
-
-    /// The hit record of object k at a t that [`Scene::hit_t`] found: built from t for spheres
-    /// and planes (the same t, point and normal that intersecting again would give, without
-    /// solving again), by intersecting for the other shapes.
+    /// The hit record of object k at a t that [`Scene::hit_t`] found, with its material: the
+    /// checker's where it has one.
     fn record(&self, k: usize, ray: &Ray, t: f64) -> Option<SurfaceHit> {
-        let outward = match &self.objects[k].shape {
-            Shape::Sphere(s) => ray.at(t) - s.center(),
-            Shape::Plane { normal, .. } => *normal,
-            _ => return self.intersect_object(k, ray, 0.0, f64::INFINITY),
-        };
-        let hit = crate::intersect::Hit::new(ray, t, outward).ok()?;
-        Some(self.surface_hit(k, hit))
-    }
-
-    /// The record of a hit on object k: the material, the checker's where it has one.
-    fn surface_hit(&self, k: usize, hit: crate::intersect::Hit) -> SurfaceHit {
         let o = &self.objects[k];
-        let material = match &o.shape {
-            Shape::Plane {
-                normal,
-                checker: Some((other, size)),
-                ..
-            } => {
-                let (u, v) = normal.any_orthonormal_pair();
-                let (a, b) = (
-                    (hit.point.dot(u) / size).floor(),
-                    (hit.point.dot(v) / size).floor(),
-                );
-                if (a + b).rem_euclid(2.0) == 1.0 {
-                    *other
-                } else {
-                    o.material
-                }
-            }
-            _ => o.material,
+        let hit = o.surface.interaction(ray, t)?;
+        let material = match &o.checker {
+            Some(c) => c.material_at(hit.point, o.material),
+            None => o.material,
         };
-        SurfaceHit {
+        Some(SurfaceHit {
             t: hit.t,
             point: hit.point,
             normal: hit.normal,
             front_face: hit.front_face,
             object: k,
             material,
-        }
+        })
     }
 
-    /// The parameter of the nearest hit on object k in (t_min, t_max), without building the hit
-    /// record (no normal, no material): what the nearest-object search and shadow rays need.
-    fn hit_t(&self, k: usize, ray: &Ray, t_min: f64, t_max: f64) -> Option<f64> {
-        let t = match &self.objects[k].shape {
-            Shape::Sphere(s) => s.roots(ray, SphereMethod::Robust)?.nearest_after(t_min)?,
-            Shape::Plane {
-                point,
-                normal,
-                bounds,
-                ..
-            } => {
-                let t = crate::intersect::plane::plane_parameter_unit(ray, *point, *normal)?;
-                if let Some((lo, hi)) = bounds {
-                    let p = ray.at(t);
-                    if !(p.cmpge(*lo).all() && p.cmple(*hi).all()) {
-                        return None;
-                    }
-                }
-                t
-            }
-            _ => return self.intersect_object(k, ray, t_min, t_max).map(|h| h.t),
-        };
-        (t > t_min && t < t_max).then_some(t)
+    /// The parameter of the nearest hit on object k in (0, t_max), without building the hit
+    /// record: what the nearest-object search and shadow rays need.
+    fn hit_t(&self, k: usize, ray: &Ray, t_max: f64) -> Option<f64> {
+        self.objects[k]
+            .surface
+            .basic_intersect(ray, Interval::up_to(t_max))
     }
 
     fn nearest(&self, ray: &Ray) -> Option<SurfaceHit> {
@@ -310,7 +203,7 @@ impl Scene {
         let mut best: Option<(f64, usize)> = None;
         for &k in &index.unbounded {
             let t_max = best.map_or(f64::INFINITY, |b| b.0);
-            if let Some(t) = self.hit_t(k, ray, 0.0, t_max) {
+            if let Some(t) = self.hit_t(k, ray, t_max) {
                 best = Some((t, k));
             }
         }
@@ -318,7 +211,7 @@ impl Scene {
             Some(bvh) => {
                 let t_max = best.map_or(f64::INFINITY, |b| b.0);
                 if let Some((t, i)) = bvh.nearest(ray, t_max, |i, limit| {
-                    self.hit_t(index.bounded[i], ray, 0.0, limit)
+                    self.hit_t(index.bounded[i], ray, limit)
                 }) {
                     best = Some((t, index.bounded[i]));
                 }
@@ -326,7 +219,7 @@ impl Scene {
             None => {
                 for &k in &index.bounded {
                     let t_max = best.map_or(f64::INFINITY, |b| b.0);
-                    if let Some(t) = self.hit_t(k, ray, 0.0, t_max) {
+                    if let Some(t) = self.hit_t(k, ray, t_max) {
                         best = Some((t, k));
                     }
                 }
@@ -343,7 +236,7 @@ impl Scene {
         let mut through = 1.0;
         // Multiplies in object k's transparency if the ray meets it; false once it is opaque.
         let mut pass = |k: usize| {
-            if self.hit_t(k, ray, 0.0, t_max).is_some() {
+            if self.hit_t(k, ray, t_max).is_some() {
                 through *= self.materials[self.objects[k].material].transparency;
             }
             through != 0.0
@@ -410,7 +303,7 @@ impl Scene {
             depth,
             Event::Hit {
                 object: hit.object,
-                shape: &self.objects[hit.object].shape,
+                surface: &self.objects[hit.object].surface,
                 material: &m.name,
                 t: hit.t,
                 point: hit.point,
@@ -424,10 +317,7 @@ impl Scene {
                 return;
             }
             counts.shadow += 1;
-            let shadow = Ray {
-                origin: offset(hit.point, n),
-                direction: inc.to_light,
-            };
+            let shadow = spawn_ray(hit.point, n, inc.to_light);
             let reach = inc.distance.map_or(f64::INFINITY, |dist| dist);
             let through = self.transmission(&shadow, reach);
             if through == 0.0 {
@@ -506,10 +396,7 @@ impl Scene {
             }
             if let (true, Ok(rd)) = (kr > 0.0, optics::reflect(d, n)) {
                 counts.reflected += 1;
-                let r = Ray {
-                    origin: offset(hit.point, n),
-                    direction: rd,
-                };
+                let r = spawn_ray(hit.point, n, rd);
                 rec.record(
                     depth + 1,
                     Event::Reflected {
@@ -522,10 +409,7 @@ impl Scene {
             }
             if let (Some(td), true) = (refracted, kt > 0.0) {
                 counts.refracted += 1;
-                let r = Ray {
-                    origin: offset(hit.point, -n),
-                    direction: td,
-                };
+                let r = spawn_ray(hit.point, -n, td);
                 rec.record(
                     depth + 1,
                     Event::Refracted {

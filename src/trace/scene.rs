@@ -30,9 +30,10 @@
 
 use crate::camera::Camera;
 use crate::error::{Error, Result};
-use crate::intersect::bvh::{Aabb, Bvh};
+use crate::intersect::bvh::Bvh;
 use crate::intersect::quadric::Quadric;
 use crate::intersect::sphere::Sphere;
+use crate::intersect::surface::Surface;
 use crate::light::{AreaLight, AreaShape, Attenuation, DistantLight, PointLight, SpotLight};
 use crate::local::{Material, Specular};
 use crate::radiosity::Color;
@@ -331,39 +332,54 @@ pub struct TraceMaterial {
     pub fresnel: bool,
 }
 
-/// A built surface.
-#[derive(Debug, Clone)]
-pub enum Shape {
-    /// See [`Sphere`].
-    Sphere(Sphere),
-    /// A plane with optional bounds and checker (second material index, square size).
-    Plane {
-        /// A point.
-        point: DVec3,
-        /// Unit normal.
-        normal: DVec3,
-        /// Bounds.
-        bounds: Option<(DVec3, DVec3)>,
-        /// Checker.
-        checker: Option<(usize, f64)>,
-    },
-    /// A triangle.
-    Triangle([DVec3; 3]),
-    /// A quadric with an optional clip box.
-    Quadric(Quadric, Option<(DVec3, DVec3)>),
-    /// A torus: centre, R, r.
-    Torus(DVec3, f64, f64),
-    /// A mesh triangle with vertex normals, Phong-interpolated (§6.6).
-    SmoothTriangle([DVec3; 3], [DVec3; 3]),
-}
-
-/// A built object: its shape and its material's index.
+/// A built object: its surface, its material's index and, on a plane, a checker.
 #[derive(Debug, Clone)]
 pub struct Object {
     /// The surface.
-    pub shape: Shape,
+    pub surface: Surface,
     /// Index into [`Scene::materials`].
     pub material: usize,
+    /// A checkerboard of a second material, or `None`.
+    pub checker: Option<Checker>,
+}
+
+/// A checkerboard on a plane: squares of `size` along the plane's axes `u`, `v`, alternating
+/// the object's material with `other`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Checker {
+    /// Index of the second material.
+    pub other: usize,
+    /// Side of a square.
+    pub size: f64,
+    /// The plane's axes (unit, orthogonal to each other and to the normal).
+    pub axes: (DVec3, DVec3),
+}
+
+impl Checker {
+    /// The material at point p of the plane: `own` on the squares whose indices
+    /// ⌊p·u / size⌋ + ⌊p·v / size⌋ are even, `other` on the odd ones.
+    ///
+    /// ```
+    /// use luz::trace::scene::Checker;
+    /// use glam::DVec3;
+    /// let c = Checker { other: 1, size: 1.0, axes: (DVec3::X, DVec3::Z) };
+    /// assert_eq!(c.material_at(DVec3::new(0.5, 0.0, 0.5), 0), 0);
+    /// assert_eq!(c.material_at(DVec3::new(1.5, 0.0, 0.5), 0), 1);
+    /// assert_eq!(c.material_at(DVec3::new(-0.5, 0.0, 0.5), 0), 1);
+    /// ```
+    #[must_use]
+    pub fn material_at(&self, p: DVec3, own: usize) -> usize {
+        let (u, v) = self.axes;
+        let (a, b) = (
+            (p.dot(u) / self.size).floor(),
+            (p.dot(v) / self.size).floor(),
+        );
+        if (a + b).rem_euclid(2.0) == 1.0 {
+            self.other
+        } else {
+            own
+        }
+    }
 }
 
 /// A built light, with its colour.
@@ -416,38 +432,6 @@ pub(crate) struct ObjectIndex {
 /// list (161.6 M against 156.1 M at 256 × 192). So the flat list stays up to 4 bounded objects.
 pub const BVH_FROM: usize = 5;
 
-/// The box of a shape, or `None` when it is unbounded.
-fn bounds(shape: &Shape) -> Option<Aabb> {
-    let b = match shape {
-        Shape::Sphere(s) => {
-            let r = DVec3::splat(s.radius());
-            Aabb {
-                lo: s.center() - r,
-                hi: s.center() + r,
-            }
-        }
-        Shape::Triangle([a, b, c]) | Shape::SmoothTriangle([a, b, c], _) => Aabb {
-            lo: a.min(*b).min(*c),
-            hi: a.max(*b).max(*c),
-        },
-        Shape::Torus(c, big, small) => {
-            let e = DVec3::new(big + small, big + small, *small);
-            Aabb {
-                lo: *c - e,
-                hi: *c + e,
-            }
-        }
-        Shape::Quadric(_, Some((lo, hi))) => Aabb { lo: *lo, hi: *hi },
-        Shape::Plane { .. } | Shape::Quadric(_, None) => return None,
-    };
-    // A little slack so that a box never clips its own surface by rounding.
-    let pad = DVec3::splat(1e-9 * (1.0 + b.lo.abs().max(b.hi.abs()).max_element()));
-    Some(Aabb {
-        lo: b.lo - pad,
-        hi: b.hi + pad,
-    })
-}
-
 impl ObjectIndex {
     /// The index of `objects`: a BVH when at least `bvh_from` of them are bounded.
     pub(crate) fn new(objects: &[Object], bvh_from: usize) -> Self {
@@ -455,7 +439,7 @@ impl ObjectIndex {
         let mut bounded = Vec::new();
         let mut boxes = Vec::new();
         for (k, o) in objects.iter().enumerate() {
-            match bounds(&o.shape) {
+            match o.surface.bounds() {
                 Some(b) => {
                     bounded.push(k);
                     boxes.push(b);
@@ -521,7 +505,7 @@ fn relocate(location: String, e: Error) -> Error {
 /// The triangles of an OBJ text, scaled then translated: smooth ones where the file gives a
 /// normal per vertex and `smooth` is set. Errors: a malformed file, a non-finite scale or
 /// coordinate, no triangle at all.
-fn mesh_shapes(text: &str, scale: f64, translate: DVec3, smooth: bool) -> Result<Vec<Shape>> {
+fn mesh_shapes(text: &str, scale: f64, translate: DVec3, smooth: bool) -> Result<Vec<Surface>> {
     let scale = crate::error::positive("scale", scale)?;
     if !translate.is_finite() {
         return Err(invalid(
@@ -597,9 +581,9 @@ fn mesh_shapes(text: &str, scale: f64, translate: DVec3, smooth: bool) -> Result
             let n = has_normals.then(|| [normal(tri[0]), normal(tri[1]), normal(tri[2])]);
             shapes.push(match n {
                 Some(n) if n.iter().all(|x| x.length_squared() > 0.0 && x.is_finite()) => {
-                    Shape::SmoothTriangle(v, n)
+                    Surface::SmoothTriangle(v, n)
                 }
-                _ => Shape::Triangle(v),
+                _ => Surface::Triangle(v),
             });
         }
     }
@@ -1013,17 +997,22 @@ impl ObjectSpec {
             for shape in mesh_shapes(text, *scale, *translate, *smooth)
                 .map_err(|e| relocate(format!("{loc}.obj"), e))?
             {
-                objects.push(Object { shape, material: m });
+                objects.push(Object {
+                    surface: shape,
+                    material: m,
+                    checker: None,
+                });
             }
             return Ok(());
         }
-        let (shape, material) = match o {
+        let mut plane_checker = None;
+        let (surface, material) = match o {
             ObjectSpec::Sphere {
                 center,
                 radius,
                 material,
             } => (
-                Shape::Sphere(Sphere::new(*center, *radius).map_err(wrap)?),
+                Surface::Sphere(Sphere::new(*center, *radius).map_err(wrap)?),
                 materials.find(loc, material)?,
             ),
             ObjectSpec::Plane {
@@ -1043,7 +1032,7 @@ impl ObjectSpec {
                         ),
                     ));
                 }
-                let checker = match checker {
+                plane_checker = match checker {
                     None => None,
                     Some(c) => {
                         if !(c.size.is_finite() && c.size > 0.0) {
@@ -1058,18 +1047,18 @@ impl ObjectSpec {
                                 }),
                             ));
                         }
-                        Some((
-                            materials.find(&format!("{loc}.checker"), &c.material)?,
-                            c.size,
-                        ))
+                        Some(Checker {
+                            other: materials.find(&format!("{loc}.checker"), &c.material)?,
+                            size: c.size,
+                            axes: n.any_orthonormal_pair(),
+                        })
                     }
                 };
                 (
-                    Shape::Plane {
+                    Surface::Plane {
                         point: *point,
                         normal: n,
                         bounds: bx(bounds, "bounds")?,
-                        checker,
                     },
                     materials.find(loc, material)?,
                 )
@@ -1087,7 +1076,7 @@ impl ObjectSpec {
                     ));
                 }
                 (
-                    Shape::Triangle([*a, *b, *c]),
+                    Surface::Triangle([*a, *b, *c]),
                     materials.find(loc, material)?,
                 )
             }
@@ -1101,7 +1090,7 @@ impl ObjectSpec {
             } => {
                 let quadric = quadric_of(shape.as_deref(), *center, size, q.as_deref(), loc)?;
                 (
-                    Shape::Quadric(quadric, bx(clip, "clip")?),
+                    Surface::Quadric(quadric, bx(clip, "clip")?),
                     materials.find(loc, material)?,
                 )
             }
@@ -1123,13 +1112,17 @@ impl ObjectSpec {
                     ));
                 }
                 (
-                    Shape::Torus(*center, big, small),
+                    Surface::Torus(*center, big, small),
                     materials.find(loc, material)?,
                 )
             }
             ObjectSpec::Mesh { .. } => unreachable!("meshes are expanded above"),
         };
-        objects.push(Object { shape, material });
+        objects.push(Object {
+            surface,
+            material,
+            checker: plane_checker,
+        });
         Ok(())
     }
 }
