@@ -613,6 +613,45 @@ proptest! {
         prop_assert!((a3.near * 3.0 - a.near).abs() < 1e-12);
     }
 
+    /// The surface dispatch: for every kind of surface the t-only test finds the same t as the
+    /// full intersection (or both miss), within the same interval, and the record built from
+    /// that t equals the full one bit for bit (the tracer relies on it: the winner's record is
+    /// built from its t).
+    #[test]
+    fn basic_intersect_agrees_with_the_full_intersection(
+        ox in -4.0f64..4.0, oy in -4.0f64..4.0, oz in 3.0f64..9.0,
+        tx in -2.0f64..2.0, ty in -2.0f64..2.0, t_max in 0.5f64..20.0,
+    ) {
+        use luz::intersect::{Interval, surface::Surface};
+        let o = DVec3::new(ox, oy, oz);
+        let ray = Ray::new(o, DVec3::new(tx, ty, 0.0) - o).unwrap();
+        let surfaces = [
+            Surface::Sphere(Sphere::new(DVec3::new(0.3, -0.2, 0.1), 1.2).unwrap()),
+            Surface::Plane { point: DVec3::ZERO, normal: DVec3::Z, bounds: None },
+            Surface::Plane {
+                point: DVec3::ZERO,
+                normal: DVec3::new(0.0, 0.6, 0.8),
+                bounds: Some((DVec3::splat(-1.0), DVec3::splat(1.0))),
+            },
+            Surface::Triangle([DVec3::new(-1.0, -1.0, 0.0), DVec3::new(1.5, -0.5, 0.2), DVec3::new(0.0, 1.5, -0.3)]),
+            Surface::Quadric(Quadric::cylinder(DVec3::ZERO, 0.8).unwrap(), Some((DVec3::splat(-2.0), DVec3::splat(2.0)))),
+            Surface::Torus(DVec3::ZERO, 1.0, 0.3),
+        ];
+        for (k, s) in surfaces.iter().enumerate() {
+            for range in [Interval::AHEAD, Interval::up_to(t_max)] {
+                let full = s.intersect(&ray, range);
+                let t = s.basic_intersect(&ray, range);
+                prop_assert_eq!(t, full.map(|h| h.t), "surface {} in {:?}", k, range);
+                if let Some(t) = t {
+                    prop_assert!(range.contains(t));
+                    if range == Interval::AHEAD {
+                        prop_assert_eq!(s.interaction(&ray, t), full, "surface {}", k);
+                    }
+                }
+            }
+        }
+    }
+
     /// Away from the edges, the two triangle tests agree on t and on the barycentrics.
     #[test]
     fn triangle_tests_agree_inside(u in 0.01f64..0.98, v in 0.01f64..0.98, ox in -3.0f64..3.0, oy in -3.0f64..3.0) {

@@ -366,6 +366,8 @@ impl Checker {
     /// assert_eq!(c.material_at(DVec3::new(0.5, 0.0, 0.5), 0), 0);
     /// assert_eq!(c.material_at(DVec3::new(1.5, 0.0, 0.5), 0), 1);
     /// assert_eq!(c.material_at(DVec3::new(-0.5, 0.0, 0.5), 0), 1);
+    /// assert_eq!(c.material_at(DVec3::new(-1.5, 0.0, 0.5), 0), 0);
+    /// assert_eq!(c.material_at(DVec3::new(1e300, 0.0, 0.5), 0), 0);
     /// ```
     #[must_use]
     pub fn material_at(&self, p: DVec3, own: usize) -> usize {
@@ -374,7 +376,10 @@ impl Checker {
             (p.dot(u) / self.size).floor(),
             (p.dot(v) / self.size).floor(),
         );
-        if (a + b).rem_euclid(2.0) == 1.0 {
+        // a + b is a whole number: odd when its low bit is set. Beyond 2⁵³ every double is
+        // even, and a NaN is neither (as (a + b) mod 2 = 1 says, without fmod's loop).
+        let s = a + b;
+        if s.abs() < 9_007_199_254_740_992.0 && (s as i64) & 1 == 1 {
             self.other
         } else {
             own
