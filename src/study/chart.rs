@@ -62,10 +62,16 @@ fn series(table: &Table, chart: &Chart) -> Vec<(String, Vec<(f64, f64)>)> {
         return Vec::new();
     };
     let mut out: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
-    let only = chart.only.and_then(|(c, v)| Some((table.column(c)?, v)));
+    let only: Vec<(usize, &str)> = chart
+        .only
+        .iter()
+        .filter_map(|&(c, v)| Some((table.column(c)?, v)))
+        .collect();
     for row in &table.rows {
-        if let Some((k, v)) = only
-            && row[k] != Cell::Text(v.to_string())
+        if !only.is_empty()
+            && !only
+                .iter()
+                .any(|&(k, v)| matches!(&row[k], Cell::Text(t) if t == v))
         {
             continue;
         }
@@ -254,7 +260,7 @@ fn draw<DB: DrawingBackend>(
 /// t.push(vec!["a".into(), 10.0.into(), 1e-6.into()]);
 /// t.push(vec!["b".into(), 20.0.into(), 1e-12.into()]);
 /// t.charts.push(Chart { title: "error against cost", x: "ns", y: "error", series: &["method"],
-///     log_x: true, log_y: true, pareto: true, floors: vec![], worst_per_series: true, only: None });
+///     log_x: true, log_y: true, pareto: true, floors: vec![], worst_per_series: true, only: vec![] });
 /// let svg = luz::study::chart::svg(&t).unwrap();
 /// assert!(svg.starts_with("<svg") && svg.contains("10⁻⁶"));
 /// ```

@@ -82,8 +82,9 @@ pub struct Chart {
     /// Draw each series as one point: its largest y at its first x (a method's worst error
     /// against its cost).
     pub worst_per_series: bool,
-    /// Draw only the rows whose label column (first) has this value (second).
-    pub only: Option<(&'static str, &'static str)>,
+    /// Draw only the rows whose label column (first) has one of these values (second); all
+    /// rows when empty.
+    pub only: Vec<(&'static str, &'static str)>,
 }
 
 impl Chart {
@@ -112,7 +113,7 @@ impl Chart {
             pareto: false,
             floors: Vec::new(),
             worst_per_series: false,
-            only: None,
+            only: Vec::new(),
         }
     }
 
@@ -146,10 +147,16 @@ impl Chart {
         self
     }
 
-    /// Only the rows whose `column` holds `value`.
+    /// Only the rows whose `column` holds `value`; called again, also those with the next value.
+    ///
+    /// ```
+    /// use luz::study::table::Chart;
+    /// let c = Chart::new("t", "x", "y", &["sweep"]).only("sweep", "a").only("sweep", "b");
+    /// assert_eq!(c.only, vec![("sweep", "a"), ("sweep", "b")]);
+    /// ```
     #[must_use]
     pub fn only(mut self, column: &'static str, value: &'static str) -> Self {
-        self.only = Some((column, value));
+        self.only.push((column, value));
         self
     }
 }

@@ -14,24 +14,29 @@ use crate::trace::scene::SceneSpec;
 pub const DEPTHS: [usize; 9] = [0, 1, 2, 3, 4, 5, 6, 7, 8];
 /// The area light's shadow samples of the sweep.
 pub const SAMPLES: [usize; 5] = [1, 4, 16, 64, 256];
-/// The object counts of the scale sweep (the flat list up to 1024).
+/// The object counts of the scale sweep (the flat list up to 10,000).
 pub const COUNTS: [usize; 11] = [2, 4, 8, 16, 32, 64, 128, 1024, 4096, 10_000, 100_000];
 
-/// N random spheres of radius 0.6 in a cube of side 6∛N, a mirror-ish material, a distant
-/// light, seen from 3.5 sides away, 64 × 48 pixels, depth 2 (a SplitMix64 stream: the same
-/// scene on every machine).
+/// N random spheres on a sheet (x, y from −30 to 30, z from −1 to 1), of radius 36/√N so that
+/// they cover about two thirds of it at every N: a ray stops on the sheet or passes a gap, so
+/// it meets a bounded number of leaves and only the search through the hierarchy can grow. A
+/// mirror-ish material, a distant light, seen from 105 away, 128 × 96 pixels, depth 2 (a
+/// SplitMix64 stream: the same scene on every machine). In a cloud that rays cross, the cost
+/// grows like ∛N instead, for any hierarchy: a ray pierces that many leaf boxes.
 fn random_spheres(n: usize) -> SceneSpec {
     let mut rng = crate::rng::SplitMix64(n as u64);
-    let side = (n as f64).cbrt() * 3.0;
+    let side = 30.0;
+    let radius = 36.0 / (n as f64).sqrt();
     let objects: Vec<serde_json::Value> = (0..n)
         .map(|_| {
-            let mut c = || side * (2.0 * rng.next_unit() - 1.0);
-            serde_json::json!({ "type": "sphere", "center": [c(), c(), c()], "radius": 0.6, "material": "m" })
+            let mut c = |half: f64| half * (2.0 * rng.next_unit() - 1.0);
+            let center = [c(side), c(side), c(1.0)];
+            serde_json::json!({ "type": "sphere", "center": center, "radius": radius, "material": "m" })
         })
         .collect();
     let v = serde_json::json!({
         "camera": { "position": [0.0, 0.0, side * 3.5], "look_at": [0, 0, 0], "up": [0, 1, 0],
-                    "vfov": 40, "width": 64, "height": 48 },
+                    "vfov": 40, "width": 128, "height": 96 },
         "background": 0.1, "max_depth": 2,
         "materials": { "m": { "color": [0.8, 0.6, 0.4], "kd": 0.8, "ks": 0.2, "mirror": 0.2 } },
         "lights": [ { "type": "distant", "direction": [-1, -1, -1], "intensity": 1 } ],
@@ -130,7 +135,7 @@ pub fn study(reps: usize) -> Table {
         let frame = |s: &crate::trace::scene::Scene| s.render(&opts, &|_| {}).expect("renders").0;
         let bvh = scene.clone().with_bvh_from(0);
         let (s_bvh, img_bvh) = time(&mut || frame(&bvh));
-        if n <= 1024 {
+        if n <= 10_000 {
             let flat = scene.with_bvh_from(usize::MAX);
             let (s_flat, img_flat) = time(&mut || frame(&flat));
             t.push(vec![
@@ -176,12 +181,14 @@ pub fn study(reps: usize) -> Table {
     );
     t.charts.push(
         Chart::new(
-            "random spheres: time per frame against the number of objects",
+            "random spheres on a sheet: time per frame against the number of objects",
             "setting",
             "seconds_per_frame",
             &["sweep"],
         )
-        .log(true, true),
+        .log(true, true)
+        .only("sweep", "objects_flat")
+        .only("sweep", "objects_bvh"),
     );
     let err = t.numbers("rms_error");
     let secs = t.numbers("seconds_per_frame");
@@ -227,13 +234,17 @@ fn scale_finding(t: &Table) -> String {
         .filter(|&i| sweep[i] == "objects_bvh" && e[i] == 0.0)
         .count();
     let ms = |x: Option<(f64, f64)>| x.map_or(f64::NAN, |v| v.0 * 1e3);
+    let ratio = |name: &str, a: f64, b: f64| ms(at(name, b)) / ms(at(name, a));
     format!(
-        "BVH: faster than the flat list from {} objects on (the tracer uses it from {}); 1024 spheres {:.2} ms per frame against {:.1} ms flat; 10,000 spheres {:.1} ms, 100,000 {:.1} ms (about log N); the images are the same bit for bit where both were rendered ({same} counts)",
+        "BVH: faster than the flat list from {} objects on (the tracer uses it from {}); 1024 spheres {:.2} ms per frame against {:.1} ms flat, 10,000 {:.2} ms against {:.0} ms; from 128 to 10,000 objects the BVH's time grows ×{:.1} (log₂ N grows ×1.9) and the list's ×{:.0}; from 10,000 to 100,000 ×{:.1} (log₂ N ×1.25: the larger tree misses the caches); the images are the same bit for bit where both were rendered ({same} counts)",
         crossover.map_or("—".into(), |c| c.to_string()),
         crate::trace::scene::BVH_FROM,
         ms(at("objects_bvh", 1024.0)),
         ms(at("objects_flat", 1024.0)),
         ms(at("objects_bvh", 10_000.0)),
-        ms(at("objects_bvh", 100_000.0)),
+        ms(at("objects_flat", 10_000.0)),
+        ratio("objects_bvh", 128.0, 10_000.0),
+        ratio("objects_flat", 128.0, 10_000.0),
+        ratio("objects_bvh", 10_000.0, 100_000.0),
     )
 }
