@@ -80,20 +80,31 @@ impl Camera {
                 }),
             ));
         }
-        let forward = (self.look_at - self.position)
-            .try_normalize()
-            .ok_or_else(|| {
-                Error::invalid(
-                    "camera.look_at",
-                    Texts::by(|l| {
-                        l.pick(
-                            "is the camera's own position",
-                            "é a própria posição da câmera",
-                        )
-                        .into()
-                    }),
-                )
-            })?;
+        let view = self.look_at - self.position;
+        if !view.length().is_finite() {
+            return Err(Error::invalid(
+                "camera.look_at",
+                Texts::by(|l| {
+                    l.pick(
+                        "is too far from position (the distance overflows)",
+                        "está longe demais de position (a distância passa do maior número representável)",
+                    )
+                    .into()
+                }),
+            ));
+        }
+        let forward = view.try_normalize().ok_or_else(|| {
+            Error::invalid(
+                "camera.look_at",
+                Texts::by(|l| {
+                    l.pick(
+                        "is the camera's own position",
+                        "é a própria posição da câmera",
+                    )
+                    .into()
+                }),
+            )
+        })?;
         if forward.cross(self.up).length_squared() < 1e-20 * self.up.length_squared() {
             return Err(Error::invalid(
                 "camera.up",
@@ -106,8 +117,12 @@ impl Camera {
                 }),
             ));
         }
-        in_range("vfov", self.vfov, 1e-6, 180.0 - 1e-6, "degrees in (0, 180)")?;
-        crate::image::Image::new(self.width, self.height).map(|_| ())
+        let in_camera = |e: Error| Error::invalid("camera", Texts::by(|l| e.message(l)));
+        in_range("vfov", self.vfov, 1e-6, 180.0 - 1e-6, "degrees in (0, 180)")
+            .map_err(in_camera)?;
+        crate::image::Image::new(self.width, self.height)
+            .map(|_| ())
+            .map_err(in_camera)
     }
 
     /// The orthonormal frame (right, up, forward) of the camera.

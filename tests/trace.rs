@@ -268,6 +268,16 @@ fn bad_scenes_are_exit_2_and_write_nothing() {
     let mut v: serde_json::Value = serde_json::from_str(&good).unwrap();
     v["objects"][1]["material"] = json!("jade");
     cases.push((v.to_string(), "jade"));
+    // A camera so far from what it looks at that the distance overflows: named, once.
+    let mut v: serde_json::Value = serde_json::from_str(&good).unwrap();
+    v["camera"]["position"] = json!([1e308, 0.0, 0.0]);
+    cases.push((v.to_string(), ": camera.look_at: is too far from position"));
+    let mut v: serde_json::Value = serde_json::from_str(&good).unwrap();
+    v["camera"]["look_at"] = v["camera"]["position"].clone();
+    cases.push((
+        v.to_string(),
+        ": camera.look_at: is the camera's own position",
+    ));
     for (k, (text, needle)) in cases.iter().enumerate() {
         let scene = dir.join(format!("bad{k}.json"));
         std::fs::write(&scene, text).unwrap();

@@ -696,9 +696,7 @@ impl SceneSpec {
     /// # Ok::<(), luz::Error>(())
     /// ```
     pub fn build_with_meshes(&self, meshes: &BTreeMap<String, String>) -> Result<Scene> {
-        self.camera
-            .validate()
-            .map_err(|e| relocate("camera".into(), e))?;
+        self.camera.validate()?;
         if self.max_depth > 64 {
             let d = self.max_depth;
             return Err(invalid(
