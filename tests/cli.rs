@@ -12,7 +12,16 @@ fn luz() -> Command {
 }
 
 fn stdout(args: &[&str]) -> String {
-    let out = luz()
+    stdout_with_env(&[], args)
+}
+
+/// The output of a successful run with these environment variables set.
+fn stdout_with_env(env: &[(&str, &str)], args: &[&str]) -> String {
+    let mut cmd = luz();
+    for (k, v) in env {
+        cmd.env(k, v);
+    }
+    let out = cmd
         .args(args)
         .assert()
         .success()
@@ -89,49 +98,21 @@ fn set_changes_the_givens() {
 
 #[test]
 fn language_from_the_environment_and_the_flag() {
-    let pt = luz()
-        .env("LANG", "pt_BR.UTF-8")
-        .args(["solve", "6.1"])
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    assert!(String::from_utf8_lossy(&pt).contains("Exercício 6.1"));
-    let lc_all = luz()
-        .env("LC_ALL", "pt_PT.UTF-8")
-        .env("LANG", "en_US.UTF-8")
-        .args(["solve", "6.1"])
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    assert!(
-        String::from_utf8_lossy(&lc_all).contains("Exercício"),
-        "LC_ALL wins over LANG"
+    let pt = stdout_with_env(&[("LANG", "pt_BR.UTF-8")], &["solve", "6.1"]);
+    assert!(pt.contains("Exercício 6.1"));
+    let lc_all = stdout_with_env(
+        &[("LC_ALL", "pt_PT.UTF-8"), ("LANG", "en_US.UTF-8")],
+        &["solve", "6.1"],
     );
-    let en = luz()
-        .env("LANG", "pt_BR.UTF-8")
-        .args(["solve", "6.1", "--lang", "en"])
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    assert!(String::from_utf8_lossy(&en).contains("Exercise 6.1"));
+    assert!(lc_all.contains("Exercício"), "LC_ALL wins over LANG");
+    let en = stdout_with_env(
+        &[("LANG", "pt_BR.UTF-8")],
+        &["solve", "6.1", "--lang", "en"],
+    );
+    assert!(en.contains("Exercise 6.1"));
     // C and POSIX mean English, whatever LANG says: the first variable set decides.
     for c in ["C", "POSIX"] {
-        let key = luz()
-            .env("LC_ALL", c)
-            .env("LANG", "pt_BR.UTF-8")
-            .arg("key")
-            .assert()
-            .success()
-            .get_output()
-            .stdout
-            .clone();
-        let key = String::from_utf8_lossy(&key);
+        let key = stdout_with_env(&[("LC_ALL", c), ("LANG", "pt_BR.UTF-8")], &["key"]);
         assert!(
             key.starts_with("Exercise 6.1"),
             "LC_ALL={c}: {}",
@@ -139,17 +120,15 @@ fn language_from_the_environment_and_the_flag() {
         );
     }
     // An empty LC_ALL is not set: LC_MESSAGES, then LANG.
-    let msgs = luz()
-        .env("LC_ALL", "")
-        .env("LC_MESSAGES", "pt_BR.UTF-8")
-        .env("LANG", "en_US.UTF-8")
-        .args(["solve", "6.1"])
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    assert!(String::from_utf8_lossy(&msgs).contains("Exercício 6.1"));
+    let msgs = stdout_with_env(
+        &[
+            ("LC_ALL", ""),
+            ("LC_MESSAGES", "pt_BR.UTF-8"),
+            ("LANG", "en_US.UTF-8"),
+        ],
+        &["solve", "6.1"],
+    );
+    assert!(msgs.contains("Exercício 6.1"));
 }
 
 /// Exit 2 with `needle` in the Portuguese message.

@@ -242,15 +242,9 @@ fn bad_spheres() {
 
 // ---------------------------------------------------------------- triangle
 
+/// The study's fan, unmoved.
 fn fan() -> (DVec3, Vec<DVec3>) {
-    let c = DVec3::new(0.1234567, 0.7654321, 0.3141592);
-    let rim = (0..7)
-        .map(|i| {
-            let a = i as f64 * std::f64::consts::TAU / 7.0 + 0.1;
-            c + DVec3::new(a.cos() * 1.7, a.sin() * 1.3, 0.3 * a.cos() + 0.2 * a.sin())
-        })
-        .collect();
-    (c, rim)
+    luz::study::triangle::fan(0.0)
 }
 
 type TriangleTest = fn(&Ray, DVec3, DVec3, DVec3, f64) -> Option<TriangleHit>;

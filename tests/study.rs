@@ -163,37 +163,36 @@ fn study_all_writes_a_table_and_a_chart_per_family() {
 
 #[test]
 fn advise_answers_for_every_shipped_scene() {
-    for scene in ["four-spheres", "glass-cube", "quadrics", "room-spot-area"] {
-        let path = format!(
+    let scene_path = |scene: &str| {
+        format!(
             "{}/exercises/scenes/{scene}.json",
             env!("CARGO_MANIFEST_DIR")
-        );
-        let out = luz_study(&["advise", &path, "--format", "csv"])
+        )
+    };
+    let advice = |scene: &str| {
+        let out = luz_study(&["advise", &scene_path(scene), "--format", "csv"])
             .success()
             .get_output()
             .stdout
             .clone();
-        let csv = String::from_utf8(out).unwrap();
+        String::from_utf8(out).unwrap()
+    };
+    for scene in [
+        "four-spheres",
+        "glass-cube",
+        "quadrics",
+        "room-spot-area",
+        "mesh",
+    ] {
+        let csv = advice(scene);
         assert!(csv.lines().count() > 1, "{scene}");
         assert!(!csv.contains("none measured"), "{scene}: {csv}");
     }
     // The glass sphere of four-spheres (transparent: rays start inside) is never given the
     // chapter's formula.
-    let path = format!(
-        "{}/exercises/scenes/four-spheres.json",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    let out = luz_study(&["advise", &path, "--format", "csv"])
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    let glass = String::from_utf8(out)
-        .unwrap()
-        .lines()
-        .nth(2)
-        .unwrap()
-        .to_string();
+    let four = advice("four-spheres");
+    let glass = four.lines().nth(2).unwrap();
     assert!(!glass.contains("chapter"), "{glass}");
+    let path = scene_path("four-spheres");
     luz_study(&["advise", &path, "--tolerance", "0"]).code(2);
 }

@@ -387,21 +387,11 @@ pub(crate) fn ex_6_14(i: &Inputs, w: &mut Work) -> Result<()> {
         "With the light and the viewer very far away, L and V are the same at every surface point (Observation 6.7).",
         "Com a fonte e o observador muito distantes, L e V são os mesmos em todos os pontos da superfície (Observação 6.7).",
     ));
-    let h = local::halfway_vector(l, v)?;
-    w.push(
-        Step::new(w.t(
-            "So H depends only on L and V: it is computed once for the whole scene.",
-            "Então H depende só de L e V: é calculado uma vez para toda a cena.",
-        ))
-        .formula(formula::HALF_VECTOR)
-        .with(format!(
-            "({} + {}) / {}",
-            w.vec3(l),
-            w.vec3(v),
-            w.num((l + v).length())
-        ))
-        .value(v3(h), ""),
+    let text = w.t(
+        "So H depends only on L and V: it is computed once for the whole scene.",
+        "Então H depende só de L e V: é calculado uma vez para toda a cena.",
     );
+    steps::halfway_vector(w, text, l, v)?;
     let (n1, n2) = (
         DVec3::new(0.0, 0.2, 1.0).normalize(),
         DVec3::new(0.3, -0.1, 1.0).normalize(),

@@ -469,6 +469,23 @@ pub(crate) fn reflection_vector(w: &mut Work, text: String, n: DVec3, l: DVec3) 
     Ok(r)
 }
 
+/// Blinn's H = (L + V)/|L + V| for unit L and V (Eq. 6.4), as a step that says `text`.
+pub(crate) fn halfway_vector(w: &mut Work, text: String, l: DVec3, v: DVec3) -> Result<DVec3> {
+    let h = local::halfway_vector(l, v)?;
+    w.push(
+        Step::new(text)
+            .formula(formula::HALF_VECTOR)
+            .with(format!(
+                "({} + {}) / {}",
+                w.vec3(l),
+                w.vec3(v),
+                w.num((l + v).length())
+            ))
+            .value(v3(h), ""),
+    );
+    Ok(h)
+}
+
 /// N·L, the specular vector (Phong's R, or Blinn's H when `blinn`) and the specular cosine
 /// for unit N, L, V, as steps; returns (N·L, the vector, the cosine).
 pub(crate) fn specular_vectors(
@@ -485,18 +502,8 @@ pub(crate) fn specular_vectors(
             .value(Value::Number(n.dot(l)), ""),
     );
     let (vector, cosine) = if blinn {
-        let h = local::halfway_vector(l, v)?;
-        w.push(
-            Step::new(w.t("Halfway vector:", "Vetor bissetor:"))
-                .formula(formula::HALF_VECTOR)
-                .with(format!(
-                    "({} + {}) / {}",
-                    w.vec3(l),
-                    w.vec3(v),
-                    w.num((l + v).length())
-                ))
-                .value(v3(h), ""),
-        );
+        let text = w.t("Halfway vector:", "Vetor bissetor:");
+        let h = halfway_vector(w, text, l, v)?;
         (h, ("N·H", r"N\cdot H", n))
     } else {
         let text = w.t("Reflection vector:", "Vetor de reflexão:");

@@ -15,8 +15,17 @@ pub const OFFSETS: [f64; 5] = [0.0, 1e2, 1e4, 1e5, 1e6];
 
 pub(crate) type Test = fn(&Ray, DVec3, DVec3, DVec3, f64) -> Option<TriangleHit>;
 
-/// The 7-triangle fan around its centre c, moved by `offset` along (1, 1, 1).
-pub(crate) fn fan(offset: f64) -> (DVec3, Vec<DVec3>) {
+/// The 7-triangle fan of the crack studies: its centre c and its 7 rim vertices (triangle i is
+/// c, rim[i], rim[i + 1 mod 7]), off every axis and not planar, moved by `offset` along
+/// (1, 1, 1).
+///
+/// ```
+/// let (c, rim) = luz::study::triangle::fan(0.0);
+/// assert_eq!(rim.len(), 7);
+/// assert!(rim.iter().all(|v| (*v - c).length() > 1.0));
+/// ```
+#[must_use]
+pub fn fan(offset: f64) -> (glam::DVec3, Vec<glam::DVec3>) {
     let shift = DVec3::splat(offset);
     let c = DVec3::new(0.123_456_7, 0.765_432_1, 0.314_159_2) + shift;
     let rim = (0..7)

@@ -796,18 +796,7 @@ impl MaterialSpec {
                 ),
             ));
         }
-        if !(m.ior.is_finite() && m.ior > 0.0) {
-            return Err(invalid(
-                format!("{loc}.ior"),
-                Texts::by(|l| {
-                    format!(
-                        "= {} ({} n > 0)",
-                        l.num(m.ior),
-                        l.pick("expected", "esperado")
-                    )
-                }),
-            ));
-        }
+        crate::error::positive("ior", m.ior).map_err(|e| relocate(loc.clone(), e))?;
         Ok(TraceMaterial {
             name: name.to_string(),
             color,
@@ -1038,18 +1027,8 @@ impl ObjectSpec {
                 plane_checker = match checker {
                     None => None,
                     Some(c) => {
-                        if !(c.size.is_finite() && c.size > 0.0) {
-                            return Err(invalid(
-                                format!("{loc}.checker.size"),
-                                Texts::by(|l| {
-                                    format!(
-                                        "= {} ({} > 0)",
-                                        l.num(c.size),
-                                        l.pick("expected", "esperado")
-                                    )
-                                }),
-                            ));
-                        }
+                        crate::error::positive("size", c.size)
+                            .map_err(|e| relocate(format!("{loc}.checker"), e))?;
                         Some(Checker {
                             other: materials.find(&format!("{loc}.checker"), &c.material)?,
                             size: c.size,
