@@ -131,12 +131,7 @@ impl Image {
     /// # Ok::<(), luz::Error>(())
     /// ```
     pub fn to_rgb8(&self, exposure: f64) -> Vec<u8> {
-        let map = ToneMap::new(exposure);
-        let mut out = Vec::with_capacity(3 * self.pixels.len());
-        for p in &self.pixels {
-            out.extend_from_slice(&[map.apply(p[0]), map.apply(p[1]), map.apply(p[2])]);
-        }
-        out
+        ToneMap::new(exposure).apply_pixels(&self.pixels)
     }
 
     /// The image encoded as a PNG file (8-bit RGB), in memory.
@@ -250,6 +245,21 @@ impl ToneMap {
             return tone_map(value, self.exposure);
         }
         level as u8
+    }
+
+    /// RGB pixels as 8-bit RGB bytes, 3 per pixel, each channel by [`ToneMap::apply`].
+    ///
+    /// ```
+    /// use luz::image::ToneMap;
+    /// assert_eq!(ToneMap::new(1.0).apply_pixels(&[[0.0, 1.0, 2.0]]), vec![0, 255, 255]);
+    /// ```
+    #[must_use]
+    pub fn apply_pixels(&self, pixels: &[[f64; 3]]) -> Vec<u8> {
+        let mut out = Vec::with_capacity(3 * pixels.len());
+        for p in pixels {
+            out.extend_from_slice(&[self.apply(p[0]), self.apply(p[1]), self.apply(p[2])]);
+        }
+        out
     }
 }
 

@@ -693,3 +693,37 @@ fn a_rotated_cylinder_near_its_axis_keeps_t_in_its_own_frame() {
         "world frame kept t: {w:e}"
     );
 }
+
+#[test]
+fn a_bvh_over_boxes_spaced_exponentially_finds_every_one() {
+    use luz::intersect::bvh::{Aabb, Bvh};
+    // Boxes at x = 2ⁱ: the surface-area heuristic peels them off one at a time, a tree as deep
+    // as there are boxes (300) unless the build bounds its depth. A traversal stack that filled
+    // used to drop nodes silently: here every box must be found by a ray through it alone.
+    let n = 300;
+    let centre = |i: i32| DVec3::new(2f64.powi(i), 0.0, 0.0);
+    let boxes: Vec<Aabb> = (0..n)
+        .map(|i| Aabb {
+            lo: centre(i) * 0.98 - DVec3::new(0.0, 0.25, 0.25),
+            hi: centre(i) * 1.02 + DVec3::new(0.0, 0.25, 0.25),
+        })
+        .collect();
+    let bvh = Bvh::build(&boxes);
+    assert!(bvh.depth() <= 64, "depth {}", bvh.depth());
+    for i in 0..n {
+        let ray = ray([centre(i).x, 0.0, -10.0], [0.0, 0.0, 1.0]);
+        // Only box i is really hit: found if and only if the traversal tests it.
+        let found = bvh.nearest(&ray, f64::INFINITY, |k, _| (k == i as usize).then_some(1.0));
+        assert_eq!(found.map(|(_, k)| k), Some(i as usize), "box {i}");
+        let mut along = Vec::new();
+        bvh.for_each_along(&ray, f64::INFINITY, |k| {
+            along.push(k);
+            true
+        });
+        // Whole leaves are visited: box i and at most a few neighbours sharing its leaf.
+        assert!(
+            along.contains(&(i as usize)) && along.len() <= 4,
+            "box {i}: {along:?}"
+        );
+    }
+}

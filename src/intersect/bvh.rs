@@ -91,6 +91,12 @@ pub struct Bvh {
 
 const BINS: usize = 12;
 const LEAF: usize = 2;
+/// Below this depth splits are by SAH; from it on, at the median (each halves its run), so no
+/// tree is deeper than SAH_DEPTH + 32 for up to 2³² objects and the traversal stacks
+/// ([`STACK`] entries) never fill.
+const SAH_DEPTH: usize = 32;
+/// Traversal stack size: a nearest-first walk holds at most depth + 1 nodes.
+const STACK: usize = SAH_DEPTH + 34;
 
 impl Bvh {
     /// The hierarchy over `boxes` (indices 0..boxes.len()). Boxes must be finite.
@@ -115,7 +121,7 @@ impl Bvh {
         let mut order: Vec<u32> = (0..boxes.len() as u32).collect();
         let mut nodes = Vec::with_capacity(2 * boxes.len().max(1));
         if !boxes.is_empty() {
-            build(boxes, &mut order, 0, boxes.len(), &mut nodes);
+            build(boxes, &mut order, 0, boxes.len(), 0, &mut nodes);
         }
         Bvh { nodes, order }
     }
@@ -136,7 +142,7 @@ impl Bvh {
         let negative = [inv.x < 0.0, inv.y < 0.0, inv.z < 0.0];
         let mut best: Option<(f64, usize)> = None;
         let mut limit = t_max;
-        let mut stack = [0u32; 64];
+        let mut stack = [0u32; STACK];
         let mut top = 1;
         while top > 0 {
             top -= 1;
@@ -162,11 +168,9 @@ impl Bvh {
                 } else {
                     (first, second)
                 };
-                if top + 2 <= stack.len() {
-                    stack[top] = far;
-                    stack[top + 1] = near;
-                    top += 2;
-                }
+                stack[top] = far;
+                stack[top + 1] = near;
+                top += 2;
             }
         }
         best
@@ -179,7 +183,7 @@ impl Bvh {
             return;
         }
         let inv = ray.direction.recip();
-        let mut stack = [0u32; 64];
+        let mut stack = [0u32; STACK];
         let mut top = 1;
         while top > 0 {
             top -= 1;
@@ -195,7 +199,7 @@ impl Bvh {
                         return;
                     }
                 }
-            } else if top + 2 <= stack.len() {
+            } else {
                 stack[top] = node.offset;
                 stack[top + 1] = index + 1;
                 top += 2;
@@ -208,11 +212,42 @@ impl Bvh {
     pub fn nodes(&self) -> usize {
         self.nodes.len()
     }
+
+    /// The number of levels, root included (0 when empty): at most 64 by construction.
+    ///
+    /// ```
+    /// use luz::intersect::bvh::{Aabb, Bvh};
+    /// use glam::DVec3;
+    /// let boxes = vec![Aabb { lo: DVec3::ZERO, hi: DVec3::ONE }; 3];
+    /// assert!((1..=3).contains(&Bvh::build(&boxes).depth()));
+    /// ```
+    #[must_use]
+    pub fn depth(&self) -> usize {
+        let mut deepest = 0;
+        let mut stack = vec![(0usize, 1usize)];
+        while let Some((i, d)) = stack.pop().filter(|_| !self.nodes.is_empty()) {
+            deepest = deepest.max(d);
+            let node = &self.nodes[i];
+            if node.count == 0 {
+                stack.push((i + 1, d + 1));
+                stack.push((node.offset as usize, d + 1));
+            }
+        }
+        deepest
+    }
 }
 
 /// Builds the subtree over order[start..end], appending its nodes depth first (a node's first
 /// child right after it); returns nothing, the root being at the node index it starts at.
-fn build(boxes: &[Aabb], order: &mut [u32], start: usize, end: usize, nodes: &mut Vec<Node>) {
+/// `depth` is the subtree's root depth.
+fn build(
+    boxes: &[Aabb],
+    order: &mut [u32],
+    start: usize,
+    end: usize,
+    depth: usize,
+    nodes: &mut Vec<Node>,
+) {
     let me = nodes.len();
     let bounds = order[start..end]
         .iter()
@@ -242,6 +277,16 @@ fn build(boxes: &[Aabb], order: &mut [u32], start: usize, end: usize, nodes: &mu
     let span = extent[axis];
     let mid = if span <= 0.0 {
         // Every centroid at one point: split the run in two.
+        start + n / 2
+    } else if depth >= SAH_DEPTH {
+        // Deep enough: the median along the axis, which bounds the depth.
+        order[start..end].select_nth_unstable_by(n / 2, |&a, &b| {
+            let (ca, cb) = (
+                boxes[a as usize].centre()[axis],
+                boxes[b as usize].centre()[axis],
+            );
+            ca.total_cmp(&cb)
+        });
         start + n / 2
     } else {
         // Binned SAH: the cost of each of the 11 planes between 12 bins.
@@ -293,7 +338,7 @@ fn build(boxes: &[Aabb], order: &mut [u32], start: usize, end: usize, nodes: &mu
     };
     nodes[me].count = 0;
     nodes[me].axis = axis as u8;
-    build(boxes, order, start, mid, nodes);
+    build(boxes, order, start, mid, depth + 1, nodes);
     nodes[me].offset = nodes.len() as u32;
-    build(boxes, order, mid, end, nodes);
+    build(boxes, order, mid, end, depth + 1, nodes);
 }

@@ -523,13 +523,7 @@ impl Scene {
     ) -> Result<(Vec<u8>, RayCounts)> {
         Image::new(self.camera.width, self.camera.height)?; // the size check
         let map = crate::image::ToneMap::new(exposure);
-        let (rows, total) = self.rows(opts, row_done, |row| {
-            let mut out = Vec::with_capacity(3 * row.len());
-            for p in row {
-                out.extend_from_slice(&[map.apply(p[0]), map.apply(p[1]), map.apply(p[2])]);
-            }
-            out
-        });
+        let (rows, total) = self.rows(opts, row_done, |row| map.apply_pixels(row));
         Ok((rows.concat(), total))
     }
 
