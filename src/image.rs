@@ -197,14 +197,27 @@ pub fn encode_ppm_rgb8(width: usize, height: usize, rgb: &[u8]) -> Vec<u8> {
 }
 
 /// [`tone_map`] at one exposure, without a power per channel: the 255 thresholds
-/// ((L − ½)/255)^2.2 between display levels, found by binary search, and the exact formula only
-/// for a value within 10⁻⁹ of a threshold — so the result is [`tone_map`]'s, bit for bit.
+/// ((L − ½)/255)^2.2 between display levels, found from a table indexed by the value's exponent
+/// and top 8 mantissa bits (the level at the bottom of each of these 5,121 buckets, a bucket
+/// being narrower than the gap between two thresholds) and one or two comparisons, and the exact
+/// formula only for a value within 10⁻⁹ of a threshold — so the result is [`tone_map`]'s, bit
+/// for bit.
 #[derive(Debug, Clone)]
 pub struct ToneMap {
     exposure: f64,
     /// thresholds[L − 1]: the smallest exposed value shown as level L (L = 1..=255).
     thresholds: [f64; 255],
+    /// buckets[i]: the number of thresholds ≤ the smallest value of bucket i, the values whose
+    /// bits shifted right by [`BUCKET_SHIFT`] are [`FIRST_BUCKET`] + i.
+    buckets: Vec<u8>,
 }
+
+/// Bits of an f64 below a bucket's key: 52 − 8, so a key is the exponent and 8 mantissa bits.
+const BUCKET_SHIFT: u32 = 44;
+/// The key of 2⁻²⁰ (exponent 1003): below it every value is level 0, as 2⁻²⁰ < (½/255)^2.2.
+const FIRST_BUCKET: u64 = 1003 << 8;
+/// The key of 1.0 (exponent 1023), the last bucket.
+const LAST_BUCKET: u64 = 1023 << 8;
 
 impl ToneMap {
     /// The map at `exposure`.
@@ -223,9 +236,16 @@ impl ToneMap {
         for (i, t) in thresholds.iter_mut().enumerate() {
             *t = ((i as f64 + 0.5) / 255.0).powf(2.2);
         }
+        let buckets = (FIRST_BUCKET..=LAST_BUCKET)
+            .map(|key| {
+                let lo = f64::from_bits(key << BUCKET_SHIFT);
+                thresholds.partition_point(|t| *t <= lo) as u8
+            })
+            .collect();
         Self {
             exposure,
             thresholds,
+            buckets,
         }
     }
 
@@ -238,7 +258,15 @@ impl ToneMap {
             return 0;
         }
         let v = v.min(1.0);
-        let level = self.thresholds.partition_point(|t| *t <= v);
+        let key = v.to_bits() >> BUCKET_SHIFT;
+        if key < FIRST_BUCKET {
+            return 0;
+        }
+        // The number of thresholds ≤ v: the bucket's, plus those between its bottom and v.
+        let mut level = usize::from(self.buckets[(key - FIRST_BUCKET) as usize]);
+        while level < 255 && self.thresholds[level] <= v {
+            level += 1;
+        }
         // Near a threshold the two roundings may disagree in the last bit: decide exactly.
         let near = |i: usize| (v - self.thresholds[i]).abs() <= 1e-9 * v;
         if (level > 0 && near(level - 1)) || (level < 255 && near(level)) {

@@ -646,6 +646,37 @@ proptest! {
         }
     }
 
+    /// The t-only sphere test with its two early rejections gives the robust roots' t bit for
+    /// bit, where the rejections are closest to being wrong: rays aimed within 10⁻¹⁶–10⁻⁴ of
+    /// the rim (inside and out), spheres from 1 to 10⁸ radii away, origins on and inside the
+    /// sphere. With no margin on the plain discriminant it fails (a grazing hit rejected).
+    #[test]
+    fn robust_nearest_is_the_robust_roots_nearest(
+        log_r in -3.0f64..3.0, log_dist in 0.0f64..8.0, log_off in -16.0f64..-4.0,
+        inward in any::<bool>(), phi in 0.0f64..std::f64::consts::TAU, start in 0usize..3, t_max in prop_oneof![Just(f64::INFINITY), 0.0f64..1e9],
+    ) {
+        let r = 10f64.powf(log_r);
+        let c = [0.3 * r, -0.2 * r, 0.1 * r];
+        let centre = DVec3::from_array(c);
+        // The eye: far away, on the sphere, or inside it.
+        let dir0 = DVec3::new(phi.cos(), phi.sin(), 0.7).normalize();
+        let o = match start {
+            0 => centre + dir0 * r * 10f64.powf(log_dist).max(1.0),
+            1 => centre + dir0 * r,
+            _ => centre + dir0 * r * 0.5,
+        };
+        // Aim at a point of the rim as seen from o (perpendicular to o − centre), pushed in or out.
+        let side = dir0.cross(DVec3::Z).normalize();
+        let off = 10f64.powf(log_off) * if inward { -1.0 } else { 1.0 };
+        let target = centre + side * r * (1.0 + off);
+        let d = (target - o).to_array();
+        let o = o.to_array();
+        let reference = robust_roots(o, d, c, r)
+            .and_then(|roots| roots.nearest_after(0.0))
+            .filter(|t| *t < t_max);
+        prop_assert_eq!(robust_nearest(o, d, c, r, 0.0, t_max), reference);
+    }
+
     /// Away from the edges, the two triangle tests agree on t and on the barycentrics.
     #[test]
     fn triangle_tests_agree_inside(u in 0.01f64..0.98, v in 0.01f64..0.98, ox in -3.0f64..3.0, oy in -3.0f64..3.0) {

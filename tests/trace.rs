@@ -459,3 +459,33 @@ fn a_broken_mesh_is_refused_not_a_panic() {
         assert!(e.to_string().contains("objects[0].obj"), "{bad:?}: {e}");
     }
 }
+
+/// The tone map's table and comparisons give `tone_map`'s level for every value next to each of
+/// the 255 thresholds (±8 ulps), and for 100,000 values spread over 12 decades, at three
+/// exposures.
+#[test]
+fn the_tone_map_table_is_the_formula_at_every_threshold() {
+    use luz::image::{ToneMap, tone_map};
+    for exposure in [1.0, 0.37, 2.5] {
+        let map = ToneMap::new(exposure);
+        for level in 0..255 {
+            let t = ((level as f64 + 0.5) / 255.0).powf(2.2) / exposure;
+            for k in -8i64..=8 {
+                let v = f64::from_bits((t.to_bits() as i64 + k) as u64);
+                assert_eq!(
+                    map.apply(v),
+                    tone_map(v, exposure),
+                    "{v:e} at exposure {exposure}"
+                );
+            }
+        }
+        for k in 0..100_000 {
+            let v = 10f64.powf(-10.0 + 12.0 * k as f64 / 100_000.0);
+            assert_eq!(
+                map.apply(v),
+                tone_map(v, exposure),
+                "{v:e} at exposure {exposure}"
+            );
+        }
+    }
+}

@@ -84,6 +84,41 @@ pub fn plane_parameter_unit(ray: &Ray, point: DVec3, unit_normal: DVec3) -> Opti
     parameter(ray, point, unit_normal, 1.0)
 }
 
+/// [`plane_parameter_unit`]'s t when it lies in `range`: the tracer's t-only test. For a range
+/// that starts at or after 0, a plane behind the origin (n̂·(P₀ − P_s) and n̂·d of opposite
+/// signs, or a zero numerator: t ≤ 0) is rejected before the division, with the same result.
+///
+/// ```
+/// use luz::intersect::{plane::plane_parameter_in, Interval, Ray};
+/// use glam::DVec3;
+/// let ray = Ray::new(DVec3::new(0.0, 0.0, 3.0), -DVec3::Z)?;
+/// assert_eq!(plane_parameter_in(&ray, DVec3::ZERO, DVec3::Z, Interval::AHEAD), Some(3.0));
+/// assert_eq!(plane_parameter_in(&ray, DVec3::ZERO, DVec3::Z, Interval::up_to(3.0)), None);
+/// let away = Ray::new(DVec3::new(0.0, 0.0, 3.0), DVec3::Z)?;
+/// assert_eq!(plane_parameter_in(&away, DVec3::ZERO, DVec3::Z, Interval::AHEAD), None);
+/// # Ok::<(), luz::Error>(())
+/// ```
+#[inline]
+pub fn plane_parameter_in(
+    ray: &Ray,
+    point: DVec3,
+    unit_normal: DVec3,
+    range: super::Interval,
+) -> Option<f64> {
+    let n_dot_d = unit_normal.dot(ray.direction);
+    let num = unit_normal.dot(point - ray.origin);
+    let ahead = (num > 0.0 && n_dot_d > 0.0) || (num < 0.0 && n_dot_d < 0.0);
+    if range.min >= 0.0 && !ahead {
+        return None;
+    }
+    let bound = PARALLEL_TOLERANCE;
+    if n_dot_d * n_dot_d < bound * bound * ray.direction.length_squared() {
+        return None;
+    }
+    let t = num / n_dot_d;
+    range.contains(t).then_some(t)
+}
+
 /// t = n·(P₀ − P_s)/(n·d), or `None` when |n·d| < tolerance · |n| |d|.
 fn parameter(ray: &Ray, point: DVec3, n: DVec3, n_len: f64) -> Option<f64> {
     let n_dot_d = n.dot(ray.direction);

@@ -185,6 +185,70 @@ pub fn robust_roots<T: Float>(
     Some(Roots::sorted(c / q, q * inv_a))
 }
 
+/// The nearest root of [`robust_roots`] in the open range (t_min, t_max), with t_min ≥ 0: the
+/// same t, bit for bit, as `robust_roots(..)?.nearest_after(t_min)` kept when below t_max, but
+/// a miss costs no division or square root. Two rejections come first, both exact: the origin
+/// is outside (c > 0) and the sphere behind it (f·d > 0), so both roots are negative; or the
+/// plain discriminant b² − ac is negative by far more than either formula's rounding,
+/// 10⁻¹² a (f·f + r²) (each rounds to within about 30 ulps of that scale), so Δ < 0 as well.
+/// Precondition: `t_min ≥ 0` (otherwise a root behind the origin could count).
+///
+/// ```
+/// use luz::intersect::sphere::{robust_nearest, robust_roots};
+/// let (o, d, c) = ([0.0, 0.0, 5.0], [0.0, 0.0, -1.0], [0.0; 3]);
+/// assert_eq!(robust_nearest(o, d, c, 1.0, 0.0, f64::INFINITY), Some(4.0));
+/// assert_eq!(robust_nearest(o, [0.0, 0.0, 1.0], c, 1.0, 0.0, f64::INFINITY), None); // behind
+/// assert_eq!(robust_nearest(o, d, c, 1.0, 0.0, 4.0), None); // beyond t_max
+/// assert_eq!(robust_nearest(o, d, c, 1.0, 0.0, 5.0), robust_roots(o, d, c, 1.0).map(|r| r.near));
+/// ```
+#[inline]
+pub fn robust_nearest<T: Float>(
+    origin: [T; 3],
+    direction: [T; 3],
+    center: [T; 3],
+    radius: T,
+    t_min: T,
+    t_max: T,
+) -> Option<T> {
+    let f = sub(origin, center);
+    let a = dot(direction, direction);
+    let b = -dot(f, direction);
+    let ff = dot(f, f);
+    let r2 = radius * radius;
+    let c = ff - r2;
+    if c > T::zero() && b < T::zero() {
+        return None; // outside, and the sphere is behind: c/q < 0 and q/a < 0
+    }
+    let margin = T::from(1e-12).unwrap_or_else(T::epsilon) * a * (ff + r2);
+    if b * b - a * c < -margin {
+        return None; // a clear miss
+    }
+    // From here, robust_roots' arithmetic, in its order.
+    let inv_a = T::one() / a;
+    let k = -b * inv_a;
+    let l = [
+        f[0] - k * direction[0],
+        f[1] - k * direction[1],
+        f[2] - k * direction[2],
+    ];
+    let disc = a * (r2 - dot(l, l));
+    if disc < T::zero() {
+        return None;
+    }
+    let s = disc.sqrt();
+    let q = b + s.copysign(b);
+    let roots = if q == T::zero() {
+        Roots {
+            near: T::zero(),
+            far: T::zero(),
+        }
+    } else {
+        Roots::sorted(c / q, q * inv_a)
+    };
+    let t = roots.nearest_after(t_min)?;
+    (t < t_max).then_some(t)
+}
+
 /// Which of the three sphere methods to use.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -297,6 +361,34 @@ impl Sphere {
             SphereMethod::Naive => naive_roots(o, d, c, self.radius),
             SphereMethod::Robust => robust_roots(o, d, c, self.radius),
         }
+    }
+
+    /// The parameter of the nearest hit in `range` by the robust method, without the hit
+    /// record: [`robust_nearest`] (a miss costs no division) when `range.min ≥ 0`, the roots
+    /// otherwise. The same t as [`Sphere::intersect`] with [`SphereMethod::Robust`].
+    ///
+    /// ```
+    /// use luz::intersect::{sphere::Sphere, Interval, Ray};
+    /// use glam::DVec3;
+    /// let s = Sphere::new(DVec3::ZERO, 1.0)?;
+    /// let ray = Ray::new(DVec3::new(0.0, 0.0, 5.0), -DVec3::Z)?;
+    /// assert_eq!(s.parameter_in(&ray, Interval::AHEAD), Some(4.0));
+    /// assert_eq!(s.parameter_in(&ray, Interval::new(-10.0, 0.0)), None); // both roots ahead
+    /// # Ok::<(), luz::Error>(())
+    /// ```
+    #[inline]
+    pub fn parameter_in(&self, ray: &Ray, range: super::Interval) -> Option<f64> {
+        let (o, d, c) = (
+            ray.origin.to_array(),
+            ray.direction.to_array(),
+            self.center.to_array(),
+        );
+        let t = if range.min >= 0.0 {
+            robust_nearest(o, d, c, self.radius, range.min, range.max)?
+        } else {
+            robust_roots(o, d, c, self.radius)?.nearest_after(range.min)?
+        };
+        range.contains(t).then_some(t)
     }
 
     /// The nearest hit with t > `t_min` by the chosen method; the normal is (P − O)/r turned to

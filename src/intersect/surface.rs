@@ -5,7 +5,7 @@
 
 use super::bvh::Aabb;
 use super::implicit::{Outcome, SphereTracing, sphere_trace, torus_distance, torus_gradient};
-use super::plane::{PlaneIntersection, intersect_plane, plane_parameter_unit};
+use super::plane::{PlaneIntersection, intersect_plane, plane_parameter_in};
 use super::quadric::Quadric;
 use super::sphere::{Sphere, SphereMethod};
 use super::triangle::watertight;
@@ -46,7 +46,8 @@ const TORUS_TRACING: SphereTracing = SphereTracing {
 impl Surface {
     /// The ray parameter of the nearest hit in `range`, with no hit record (no normal): what
     /// the nearest-hit search and shadow rays need. For a sphere the robust roots, for a plane
-    /// t = n̂·(P₀ − E)/(n̂·d) with n̂ unit (no square root); the other surfaces solve in full.
+    /// t = n̂·(P₀ − E)/(n̂·d) with n̂ unit (no square root, no division behind the origin); the
+    /// other surfaces solve in full.
     ///
     /// ```
     /// use luz::intersect::{Interval, Ray, sphere::Sphere, surface::Surface};
@@ -59,27 +60,24 @@ impl Surface {
     /// ```
     #[must_use]
     pub fn basic_intersect(&self, ray: &Ray, range: Interval) -> Option<f64> {
-        let t = match self {
-            Surface::Sphere(s) => s
-                .roots(ray, SphereMethod::Robust)?
-                .nearest_after(range.min)?,
+        match self {
+            Surface::Sphere(s) => s.parameter_in(ray, range),
             Surface::Plane {
                 point,
                 normal,
                 bounds,
             } => {
-                let t = plane_parameter_unit(ray, *point, *normal)?;
-                if let Some((lo, hi)) = bounds {
-                    let p = ray.at(t);
-                    if !(p.cmpge(*lo).all() && p.cmple(*hi).all()) {
-                        return None;
+                let t = plane_parameter_in(ray, *point, *normal, range)?;
+                match bounds {
+                    Some((lo, hi)) => {
+                        let p = ray.at(t);
+                        (p.cmpge(*lo).all() && p.cmple(*hi).all()).then_some(t)
                     }
+                    None => Some(t),
                 }
-                t
             }
-            _ => return self.intersect(ray, range).map(|h| h.t),
-        };
-        range.contains(t).then_some(t)
+            _ => self.intersect(ray, range).map(|h| h.t),
+        }
     }
 
     /// The hit record at a t that [`Surface::basic_intersect`] found: built from t for spheres
