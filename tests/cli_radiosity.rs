@@ -185,3 +185,30 @@ fn study_radiosity_runs_small() {
     assert_eq!(v.as_array().unwrap().len(), 2);
     assert_eq!(v[1]["patches"].as_u64(), Some(24));
 }
+
+/// The exact method ignores occlusion: in the Cornell box it is refused, saying why and what to
+/// use instead, in both languages, with exit 2 and nothing on stdout.
+#[test]
+fn the_exact_method_in_an_occluded_room_says_why_and_what_to_use() {
+    for (lang, why, instead) in [
+        ("en", "ignores occlusion", "use the hemicube method"),
+        ("pt", "ignora a oclusão", "use o método do hemicubo"),
+    ] {
+        let out = luz()
+            .args([
+                "radiosity",
+                &room("cornell-box.json"),
+                "--form-factors",
+                "exact",
+                "--lang",
+                lang,
+            ])
+            .assert()
+            .code(2)
+            .get_output()
+            .clone();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(why) && err.contains(instead), "{err}");
+        assert!(out.stdout.is_empty());
+    }
+}

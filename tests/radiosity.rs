@@ -18,12 +18,13 @@ const F_OPPOSITE: f64 = 0.19982489569838738304; // unit cube, opposite faces
 const F_ADJACENT: f64 = 0.20004377607540315424; // unit cube, adjacent faces
 const F_POINT_SQUARE: f64 = 0.23945647046077353883; // unit square, 1 above its centre
 
+/// A square of half-size `half` at z = `height`, facing down (towards the origin).
 fn square(half: f64, height: f64) -> Vec<DVec3> {
     vec![
         DVec3::new(-half, -half, height),
-        DVec3::new(half, -half, height),
-        DVec3::new(half, half, height),
         DVec3::new(-half, half, height),
+        DVec3::new(half, half, height),
+        DVec3::new(half, -half, height),
     ]
 }
 
@@ -182,6 +183,88 @@ fn hemicube_occlusion() {
         .form_factors(DVec3::ZERO, DVec3::Z, &polys[..1], None)
         .unwrap();
     assert!((alone[0] - far_alone).abs() < 2e-3);
+}
+
+/// The orientation rule: from the centre of a closed cube, the six faces wound inwards receive
+/// all of the hemicube (sum 1), wound outwards nothing (they show their backs), yet they still
+/// occlude: a square behind an outward-wound face gets nothing either. The hemisphere agrees.
+#[test]
+fn polygons_seen_from_behind_occlude_but_receive_nothing() {
+    let inward = [
+        vec![
+            DVec3::new(-1.0, -1.0, -1.0),
+            DVec3::new(1.0, -1.0, -1.0),
+            DVec3::new(1.0, 1.0, -1.0),
+            DVec3::new(-1.0, 1.0, -1.0),
+        ],
+        vec![
+            DVec3::new(-1.0, -1.0, 1.0),
+            DVec3::new(-1.0, 1.0, 1.0),
+            DVec3::new(1.0, 1.0, 1.0),
+            DVec3::new(1.0, -1.0, 1.0),
+        ],
+        vec![
+            DVec3::new(-1.0, -1.0, -1.0),
+            DVec3::new(-1.0, 1.0, -1.0),
+            DVec3::new(-1.0, 1.0, 1.0),
+            DVec3::new(-1.0, -1.0, 1.0),
+        ],
+        vec![
+            DVec3::new(1.0, -1.0, -1.0),
+            DVec3::new(1.0, -1.0, 1.0),
+            DVec3::new(1.0, 1.0, 1.0),
+            DVec3::new(1.0, 1.0, -1.0),
+        ],
+        vec![
+            DVec3::new(-1.0, -1.0, -1.0),
+            DVec3::new(-1.0, -1.0, 1.0),
+            DVec3::new(1.0, -1.0, 1.0),
+            DVec3::new(1.0, -1.0, -1.0),
+        ],
+        vec![
+            DVec3::new(-1.0, 1.0, -1.0),
+            DVec3::new(1.0, 1.0, -1.0),
+            DVec3::new(1.0, 1.0, 1.0),
+            DVec3::new(-1.0, 1.0, 1.0),
+        ],
+    ];
+    let centre = DVec3::new(0.1, -0.2, 0.05);
+    for poly in &inward {
+        assert!(luz::radiosity::hemicube::faces(poly, centre));
+    }
+    let outward: Vec<Vec<DVec3>> = inward
+        .iter()
+        .map(|p| p.iter().rev().copied().collect())
+        .collect();
+    let cube = Hemicube::new(64).unwrap();
+    let normal = DVec3::new(0.3, 0.4, 1.0).normalize();
+    let sum_in: f64 = cube
+        .form_factors(centre, normal, &inward, None)
+        .unwrap()
+        .iter()
+        .sum();
+    assert!((sum_in - 1.0).abs() < 1e-12, "{sum_in}");
+    let f_out = cube.form_factors(centre, normal, &outward, None).unwrap();
+    assert!(f_out.iter().all(|&f| f == 0.0), "{f_out:?}");
+    // A front-facing square beyond the top face: hidden by the top face, wound either way.
+    let mut beyond = outward.clone();
+    beyond.push(square(0.5, 3.0));
+    assert_eq!(
+        cube.form_factors(centre, DVec3::Z, &beyond, None).unwrap()[6],
+        0.0
+    );
+    let mut open = outward[..1].to_vec(); // without the top face the square is seen
+    open.push(square(0.5, 3.0));
+    assert!(cube.form_factors(centre, DVec3::Z, &open, None).unwrap()[1] > 0.01);
+    let h_in: f64 = hemisphere_form_factors(centre, normal, &inward, None, 64)
+        .unwrap()
+        .iter()
+        .sum();
+    let h_out: f64 = hemisphere_form_factors(centre, normal, &outward, None, 64)
+        .unwrap()
+        .iter()
+        .sum();
+    assert!((h_in - 1.0).abs() < 1e-9 && h_out == 0.0, "{h_in} {h_out}");
 }
 
 fn cube(subdivision: usize, rho: f64) -> RoomSpec {
@@ -395,10 +478,8 @@ fn bad_rooms_name_the_quad_and_the_field() {
 fn shipped_rooms_build_and_solve() {
     for name in ["unit-cube.json", "cornell-box.json"] {
         let path = format!("{}/exercises/rooms/{name}", env!("CARGO_MANIFEST_DIR"));
-        let room = RoomSpec::from_json(&std::fs::read_to_string(path).unwrap())
-            .unwrap()
-            .build()
-            .unwrap();
+        let spec = RoomSpec::from_json(&std::fs::read_to_string(path).unwrap()).unwrap();
+        let room = spec.build().unwrap();
         let f = room
             .form_factors(FormFactorMethod::Hemicube { resolution: 32 })
             .unwrap();
@@ -413,14 +494,38 @@ fn shipped_rooms_build_and_solve() {
                 .all(|b| b.is_finite() && *b >= 0.0)
         );
         // In the closed cube every patch sees the whole hemisphere; the Cornell box is open at
-        // its front (z = 0), so its rows sum to less than 1.
-        for i in 0..room.patches.len() {
+        // its front (z = 0), so its rows sum to less than 1, and to 0 exactly for the floor
+        // patches whose centres are under a block (they see only the backs of its faces).
+        let tops: Vec<[DVec3; 4]> = spec
+            .quads
+            .iter()
+            .filter(|q| q.name.as_deref().is_some_and(|n| n.contains("block top")))
+            .map(|q| q.corners)
+            .collect();
+        let under_a_block = |c: DVec3| {
+            tops.iter().any(|q| {
+                // Inside the (convex) footprint in the xz plane: the same side of every edge.
+                let side = |k: usize| {
+                    let (a, b) = (q[k], q[(k + 1) % 4]);
+                    (b.x - a.x) * (c.z - a.z) - (b.z - a.z) * (c.x - a.x)
+                };
+                (0..4).all(|k| side(k) > 0.0) || (0..4).all(|k| side(k) < 0.0)
+            })
+        };
+        let mut hidden = 0;
+        for (i, p) in room.patches.iter().enumerate() {
             let sum = f.row_sum(i);
             if name == "unit-cube.json" {
                 assert!((sum - 1.0).abs() < 1e-9, "{name} row {i}: {sum}");
+            } else if p.quad == 0 && under_a_block(p.center) {
+                hidden += 1;
+                assert_eq!(sum, 0.0, "{name} row {i}");
             } else {
                 assert!(sum <= 1.0 + 1e-9 && sum > 0.0, "{name} row {i}: {sum}");
             }
+        }
+        if name == "cornell-box.json" {
+            assert!(hidden > 0, "no floor patch under a block");
         }
     }
 }
@@ -495,4 +600,61 @@ fn parallel_rectangles_small_against_their_distance() {
         parallel_rectangles(0.030_000_001, 0.030_000_001, 1.0).unwrap(),
     );
     assert!(((above - below) / below).abs() < 1e-6);
+}
+
+/// The Cornell box against an independent path tracer: Mitsuba 3's per-patch radiosities
+/// (`exercises/rooms/cornell-reference.json`, made by `cornell_reference.py` beside it; noise
+/// 0.01–0.1 % per quad), averaged over each quad by area, at luz's defaults (hemicube 64,
+/// subdivision 4). The room's surfaces agree within 4.5 % (the floor within 4 %: before the
+/// orientation rule it was 6–9 % too bright, lit under the blocks); the blocks' sides, cut into
+/// 4 × 4 patches each, are off by up to 21 % and are not checked here (see the book's radiosity
+/// chapter for the finer settings, where they come within 3.7 %).
+#[test]
+fn cornell_box_against_the_path_traced_reference() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/exercises/rooms");
+    let reference: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(format!("{dir}/cornell-reference.json")).unwrap(),
+    )
+    .unwrap();
+    let spec =
+        RoomSpec::from_json(&std::fs::read_to_string(format!("{dir}/cornell-box.json")).unwrap())
+            .unwrap();
+    assert_eq!(reference["subdivision"], spec.subdivision);
+    let room = spec.build().unwrap();
+    let f = room
+        .form_factors(FormFactorMethod::Hemicube { resolution: 64 })
+        .unwrap();
+    let s = room
+        .solve(&f, Solver::GaussSeidel, &SolveOptions::default())
+        .unwrap();
+    let quads = reference["quads"].as_array().unwrap();
+    assert_eq!(quads.len(), spec.quads.len());
+    for (qi, q) in quads.iter().enumerate() {
+        let (mut area, mut b) = (0.0, [0.0; 3]);
+        for (p, bp) in room.patches.iter().zip(&s.radiosity) {
+            if p.quad == qi {
+                area += p.area;
+                for c in 0..3 {
+                    b[c] += p.area * bp[c];
+                }
+            }
+        }
+        let name = q["name"].as_str().unwrap();
+        for c in 0..3 {
+            let r = q["B"][c].as_f64().unwrap();
+            let noise = q["stderr"][c].as_f64().unwrap();
+            assert!(noise < 2e-3 * r, "{name}: reference noise {noise} on {r}");
+            let rel = b[c] / area / r - 1.0;
+            let bound = match name {
+                n if n.contains("block") => continue,
+                n if n.starts_with("floor") => 0.04,
+                _ => 0.045,
+            };
+            assert!(
+                rel.abs() < bound,
+                "{name} channel {c}: {:+.2} %",
+                100.0 * rel
+            );
+        }
+    }
 }

@@ -16,10 +16,41 @@
 //! and scan-converted with a depth buffer (an item buffer), so nearer polygons occlude farther
 //! ones. The deltas are scaled to sum to exactly 1 (their midpoint sum is 1 + 0.542/N²), so a
 //! closed room's form factors create no energy.
+//!
+//! **Orientation.** A polygon's front is the side its corners wind counter-clockwise from (the
+//! right-hand rule, as a room file orders a quad's corners: [`faces`]). A polygon seen from
+//! behind still occludes what is beyond it, but receives nothing: its cells count for no
+//! polygon. A patch of the floor inside a closed block therefore sees only the backs of the
+//! block's faces and gets no light, as it should; without the rule it was lit with the
+//! blocks' outer radiosity.
 
 use crate::error::{Error, Result, unit};
 use glam::DVec3;
 use std::f64::consts::PI;
+
+/// Whether the planar polygon `poly` shows its front to the point `p`: n · (p − P₀) > 0 with
+/// n = (P₁ − P₀) × (P₂ − P₀), the right-hand rule of its corners (a convex polygon's corners all
+/// give the same n). False for a point in its plane and for fewer than 3 corners.
+///
+/// ```
+/// use luz::radiosity::hemicube::faces;
+/// use glam::DVec3;
+/// // Counter-clockwise seen from +z: the front faces up.
+/// let sq = [DVec3::ZERO, DVec3::X, DVec3::new(1.0, 1.0, 0.0), DVec3::Y];
+/// assert!(faces(&sq, DVec3::new(0.5, 0.5, 1.0)));
+/// assert!(!faces(&sq, DVec3::new(0.5, 0.5, -1.0)));
+/// ```
+#[must_use]
+pub fn faces(poly: &[DVec3], p: DVec3) -> bool {
+    if poly.len() < 3 {
+        return false;
+    }
+    let n = (poly[1] - poly[0]).cross(poly[2] - poly[0]);
+    n.dot(p - poly[0]) > 0.0
+}
+
+/// The item buffer's mark for a cell that sees nothing, or the back of a polygon.
+const NO_RECEIVER: usize = usize::MAX;
 
 /// ΔF of a top-face cell centred at (x, y, 1) with area ΔA: ΔA / (π (x² + y² + 1)²).
 ///
@@ -159,17 +190,22 @@ impl Hemicube {
 
     /// The form factors from the differential area at `center` (unit `normal`) to each of the
     /// convex planar `polygons`, with occlusion: each cell goes to the nearest polygon through
-    /// it. `skip` names a polygon to ignore (the patch itself). Returns one value per polygon.
-    /// Errors: a zero normal.
+    /// it, and to none if that polygon shows its back to `center` ([`faces`]). `skip` names a
+    /// polygon to ignore (the patch itself). Returns one value per polygon. Errors: a zero
+    /// normal.
     ///
     /// ```
     /// use luz::radiosity::hemicube::Hemicube;
     /// use glam::DVec3;
-    /// // A unit square 1 above its centre: 0.23946 exactly (closed form).
-    /// let sq = vec![DVec3::new(-0.5, -0.5, 1.0), DVec3::new(0.5, -0.5, 1.0),
-    ///               DVec3::new(0.5, 0.5, 1.0), DVec3::new(-0.5, 0.5, 1.0)];
-    /// let f = Hemicube::new(256)?.form_factors(DVec3::ZERO, DVec3::Z, &[sq], None)?;
+    /// // A unit square 1 above its centre, facing down to it: 0.23946 exactly (closed form).
+    /// let sq = vec![DVec3::new(-0.5, -0.5, 1.0), DVec3::new(-0.5, 0.5, 1.0),
+    ///               DVec3::new(0.5, 0.5, 1.0), DVec3::new(0.5, -0.5, 1.0)];
+    /// let cube = Hemicube::new(256)?;
+    /// let f = cube.form_factors(DVec3::ZERO, DVec3::Z, &[sq.clone()], None)?;
     /// assert!((f[0] - 0.2394564704607735).abs() < 1e-3);
+    /// // Wound the other way it shows its back: it receives nothing.
+    /// let back: Vec<DVec3> = sq.into_iter().rev().collect();
+    /// assert_eq!(cube.form_factors(DVec3::ZERO, DVec3::Z, &[back], None)?, vec![0.0]);
     /// # Ok::<(), luz::Error>(())
     /// ```
     pub fn form_factors(
@@ -181,7 +217,7 @@ impl Hemicube {
     ) -> Result<Vec<f64>> {
         let w = unit("normal", normal)?;
         let (u, v) = w.any_orthonormal_pair();
-        let faces = [
+        let cube_faces = [
             Face {
                 forward: w,
                 right: u,
@@ -216,20 +252,30 @@ impl Hemicube {
         let n = self.n;
         let mut result = vec![0.0; polygons.len()];
         let mut depth = vec![f64::INFINITY; n * n];
-        let mut item = vec![usize::MAX; n * n];
-        for face in &faces {
+        let mut item = vec![NO_RECEIVER; n * n];
+        // What each polygon writes into the item buffer: itself, or nothing if seen from behind.
+        let marks: Vec<usize> = (0..polygons.len())
+            .map(|id| {
+                if faces(&polygons[id], center) {
+                    id
+                } else {
+                    NO_RECEIVER
+                }
+            })
+            .collect();
+        for face in &cube_faces {
             let rows = if face.side { n / 2 } else { n };
             depth[..rows * n].fill(f64::INFINITY);
-            item[..rows * n].fill(usize::MAX);
+            item[..rows * n].fill(NO_RECEIVER);
             for (id, poly) in polygons.iter().enumerate() {
                 if Some(id) == skip {
                     continue;
                 }
-                self.rasterize(face, center, poly, id, rows, &mut depth, &mut item);
+                self.rasterize(face, center, poly, marks[id], rows, &mut depth, &mut item);
             }
             let deltas = if face.side { &self.side } else { &self.top };
             for (cell, &id) in item[..rows * n].iter().enumerate() {
-                if id != usize::MAX {
+                if id != NO_RECEIVER {
                     result[id] += deltas[cell];
                 }
             }
@@ -237,7 +283,8 @@ impl Hemicube {
         Ok(result)
     }
 
-    /// Scan-converts one polygon onto one face, keeping the nearest polygon per cell.
+    /// Scan-converts one polygon onto one face, keeping the nearest polygon per cell and
+    /// writing `id` (a polygon, or [`NO_RECEIVER`] for one seen from behind) where it is.
     #[allow(clippy::too_many_arguments)]
     fn rasterize(
         &self,
@@ -347,15 +394,16 @@ impl Hemicube {
 
 /// The form factors from a differential area to each polygon by a hemisphere of N × N cells of
 /// equal delta form factor 1/N² (the Nusselt analogue: cell (i, j) is the direction with
-/// sin²θ = (i + ½)/N, φ = 2π (j + ½)/N), each cast as a ray to the nearest polygon. It needs no
+/// sin²θ = (i + ½)/N, φ = 2π (j + ½)/N), each cast as a ray to the nearest polygon, which
+/// receives it if it shows its front to the area ([`faces`]: the hemicube's rule). It needs no
 /// cell weights and its sum is exactly 1, but it samples by rays, so it costs N² ray tests per
 /// polygon; here for comparison with the hemicube. Errors: a zero normal, N = 0.
 ///
 /// ```
 /// use luz::radiosity::hemicube::hemisphere_form_factors;
 /// use glam::DVec3;
-/// let sq = vec![DVec3::new(-0.5, -0.5, 1.0), DVec3::new(0.5, -0.5, 1.0),
-///               DVec3::new(0.5, 0.5, 1.0), DVec3::new(-0.5, 0.5, 1.0)];
+/// let sq = vec![DVec3::new(-0.5, -0.5, 1.0), DVec3::new(-0.5, 0.5, 1.0),
+///               DVec3::new(0.5, 0.5, 1.0), DVec3::new(0.5, -0.5, 1.0)];
 /// let f = hemisphere_form_factors(DVec3::ZERO, DVec3::Z, &[sq], None, 200)?;
 /// assert!((f[0] - 0.2394564704607735).abs() < 5e-3);
 /// # Ok::<(), luz::Error>(())
@@ -406,7 +454,7 @@ pub fn hemisphere_form_factors(
                     }
                 }
             }
-            if best.1 != usize::MAX {
+            if best.1 != usize::MAX && faces(&polygons[best.1], center) {
                 result[best.1] += weight;
             }
         }

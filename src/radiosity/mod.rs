@@ -445,6 +445,34 @@ impl Room {
         for (i, row) in rows.into_iter().enumerate() {
             f.row_mut(i).copy_from_slice(&row?);
         }
+        if let FormFactorMethod::Exact { .. } = method
+            && let Some(i) = (0..n).find(|&i| f.row_sum(i) > 1.0 + 1e-9)
+        {
+            // The contour integral counts every patch as fully visible: with occluders (the
+            // Cornell box's blocks) a row counts some of the hemisphere twice.
+            let sum = f.row_sum(i);
+            return Err(Error::Invalid {
+                location: self.describe(Texts::by(|l| match l {
+                    Lang::En => format!("patch {i}"),
+                    Lang::Pt => format!("retalho {i}"),
+                })),
+                problem: Texts::by(|l| {
+                    let sum = l.num(sum);
+                    match l {
+                        Lang::En => format!(
+                            "its exact form factors sum to {sum} > 1: the exact method ignores \
+                             occlusion, and in this room patches hide one another from it; use \
+                             the hemicube method, which accounts for occlusion"
+                        ),
+                        Lang::Pt => format!(
+                            "seus fatores de forma exatos somam {sum} > 1: o método exato ignora \
+                             a oclusão, e nesta sala há retalhos que se escondem uns dos outros; \
+                             use o método do hemicubo, que leva a oclusão em conta"
+                        ),
+                    }
+                }),
+            });
+        }
         Ok(f)
     }
 
