@@ -54,3 +54,41 @@ fn summary_lists_every_page() {
         );
     }
 }
+
+/// No page of the book holds a control character (other than the line feed): a LaTeX command
+/// written in an ordinary Rust or Python string (`"\theta"`, `"\frac"`, `"\vec"`) turns into a
+/// tab, a form feed or a vertical tab and renders as garbage. The exercise pages in every
+/// language and format the solver prints are checked too.
+#[test]
+fn no_page_holds_a_control_character() {
+    fn walk(dir: &std::path::Path, out: &mut Vec<PathBuf>) {
+        for e in std::fs::read_dir(dir).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                walk(&p, out);
+            } else if p.extension().is_some_and(|x| x == "md" || x == "svg" || x == "csv") {
+                out.push(p);
+            }
+        }
+    }
+    let bad = |text: &str| text.chars().find(|c| c.is_control() && *c != '\n');
+    let mut files = Vec::new();
+    walk(&PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("book/src"), &mut files);
+    assert!(files.len() > 30, "{} pages", files.len());
+    for f in &files {
+        let text = std::fs::read_to_string(f).unwrap();
+        if let Some(c) = bad(&text) {
+            let line = text.lines().position(|l| l.contains(c)).unwrap() + 1;
+            panic!("{}:{line}: control character {:?}", f.display(), c);
+        }
+    }
+    for id in ids() {
+        for lang in [Lang::En, Lang::Pt] {
+            let solution = solve(&builtin(id).unwrap(), lang).unwrap();
+            for format in [Format::Text, Format::Markdown, Format::Latex, Format::Json] {
+                let text = render(std::slice::from_ref(&solution), format, lang, false).unwrap();
+                assert_eq!(bad(&text), None, "{id} {lang:?} {format:?}");
+            }
+        }
+    }
+}
