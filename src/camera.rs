@@ -65,6 +65,8 @@ impl Camera {
     /// let mut c = Camera::new(DVec3::Z, DVec3::ZERO, DVec3::Y, 60.0, 8, 8)?;
     /// c.up = DVec3::Z;
     /// assert!(c.validate().is_err()); // up parallel to the view
+    /// c.up = DVec3::ZERO;
+    /// assert!(c.validate().is_err()); // no up at all
     /// # Ok::<(), luz::Error>(())
     /// ```
     pub fn validate(&self) -> Result<()> {
@@ -105,15 +107,24 @@ impl Camera {
                 }),
             )
         })?;
-        if forward.cross(self.up).length_squared() < 1e-20 * self.up.length_squared() {
+        // Up is normalised first, so that neither a zero nor a huge nor a tiny vector passes.
+        let parallel = self
+            .up
+            .try_normalize()
+            .is_none_or(|up| forward.cross(up).length_squared() < 1e-20);
+        if parallel {
+            let up = self.up.to_array();
             return Err(Error::invalid(
                 "camera.up",
                 Texts::by(|l| {
-                    l.pick(
-                        "is zero or parallel to the view direction",
-                        "é nulo ou paralelo à direção de visão",
+                    format!(
+                        "{} {}",
+                        l.vector(&up),
+                        l.pick(
+                            "is zero or parallel to the view direction",
+                            "é nulo ou paralelo à direção de visão",
+                        )
                     )
-                    .into()
                 }),
             ));
         }

@@ -66,14 +66,20 @@ fn no_page_holds_a_control_character() {
             let p = e.unwrap().path();
             if p.is_dir() {
                 walk(&p, out);
-            } else if p.extension().is_some_and(|x| x == "md" || x == "svg" || x == "csv") {
+            } else if p
+                .extension()
+                .is_some_and(|x| x == "md" || x == "svg" || x == "csv")
+            {
                 out.push(p);
             }
         }
     }
     let bad = |text: &str| text.chars().find(|c| c.is_control() && *c != '\n');
     let mut files = Vec::new();
-    walk(&PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("book/src"), &mut files);
+    walk(
+        &PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("book/src"),
+        &mut files,
+    );
     assert!(files.len() > 30, "{} pages", files.len());
     for f in &files {
         let text = std::fs::read_to_string(f).unwrap();

@@ -320,3 +320,69 @@ fn a_scene_whose_mesh_file_is_missing_is_refused() {
     assert!(!out.exists());
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// An overflow is refused in every format (exit 2, nothing printed: no `inf`, `NaN` or
+/// `infe0`), naming the step and the given to blame, in both languages.
+#[test]
+fn an_overflow_names_the_step_and_the_given() {
+    for format in ["text", "markdown", "latex", "json"] {
+        fails(
+            &["solve", "6.1", "--set", "I=1e308", "--format", format],
+            "step 2 (Φ = I ω = 4π I): is not a finite number",
+        );
+        fails(
+            &["solve", "6.1", "--set", "I=1e308", "--format", format],
+            "the largest given is I = 10³⁰⁸ cd",
+        );
+        fails_pt(
+            &["calc", "isotropic-flux", "I=1e308", "--format", format],
+            "o maior dado é I = 10³⁰⁸ cd",
+        );
+    }
+}
+
+/// A camera with no up vector, or one along the view, is refused where the file is read, for a
+/// scene and for a room, naming the field and its value; no image is written.
+#[test]
+fn a_degenerate_camera_up_is_refused_naming_it() {
+    let dir = std::env::temp_dir().join(format!("luz-up-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("o.png");
+    for (up, shown) in [
+        ("[0,0,0]", "(0, 0, 0)"),
+        ("[0,0,-3]", "(0, 0, -3)"),
+        ("[1e-200,0,0]", "camera.up"),
+    ] {
+        let camera = format!(
+            r#""camera": {{ "position": [0,0,5], "look_at": [0,0,0], "up": {up}, "vfov": 45, "width": 8, "height": 8 }}"#
+        );
+        let scene = dir.join("s.json");
+        std::fs::write(
+            &scene,
+            format!(
+                r#"{{ {camera}, "materials": {{ "m": {{ "color": 1.0, "kd": 1.0 }} }}, "lights": [],
+                "objects": [ {{ "type": "sphere", "center": [0,0,0], "radius": 1, "material": "m" }} ] }}"#
+            ),
+        )
+        .unwrap();
+        let room = dir.join("r.json");
+        std::fs::write(
+            &room,
+            format!(
+                r#"{{ {camera}, "quads": [ {{ "corners": [[0,0,0],[1,0,0],[1,1,0],[0,1,0]], "reflectance": 0.5 }} ] }}"#
+            ),
+        )
+        .unwrap();
+        for args in [
+            ["trace", scene.to_str().unwrap()],
+            ["radiosity", room.to_str().unwrap()],
+        ] {
+            let mut all = args.to_vec();
+            all.extend(["-o", out.to_str().unwrap()]);
+            fails(&all, "camera.up");
+            fails(&all, shown);
+            assert!(!out.exists());
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -124,15 +124,37 @@ pub fn render(
 }
 
 fn check_finite(s: &Solution) -> crate::Result<()> {
+    // The given most likely to blame: the largest in magnitude (a non-finite result comes from
+    // an overflow), named with its value as the user wrote it.
+    let suspect = s
+        .givens
+        .iter()
+        .filter(|g| g.value.magnitude() > 0.0)
+        .max_by(|a, b| a.value.magnitude().total_cmp(&b.value.magnitude()));
     let bad = |what: Texts| {
         Err(crate::Error::invalid(
             what,
             Texts::by(|l| {
-                l.pick(
-                    "is not a finite number: an input is too large (or too small) for it",
-                    "não é um número finito: algum dado é grande (ou pequeno) demais para ele",
-                )
-                .into()
+                let mut m = l
+                    .pick(
+                        "is not a finite number: an input is too large (or too small) for it",
+                        "não é um número finito: algum dado é grande (ou pequeno) demais para ele",
+                    )
+                    .to_string();
+                if let Some(g) = suspect {
+                    let unit = if g.unit.is_empty() {
+                        String::new()
+                    } else {
+                        format!(" {}", g.unit)
+                    };
+                    m += &format!(
+                        " ({} {} = {}{unit})",
+                        l.pick("the largest given is", "o maior dado é"),
+                        g.name,
+                        g.value.inline(l)
+                    );
+                }
+                m
             }),
         ))
     };

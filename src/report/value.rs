@@ -65,6 +65,18 @@ impl Value {
         self.numbers().all(f64::is_finite)
     }
 
+    /// The largest absolute value of its numbers (0 for text or none).
+    ///
+    /// ```
+    /// use luz::report::Value;
+    /// assert_eq!(Value::Vector(vec![1.0, -7.0]).magnitude(), 7.0);
+    /// assert_eq!(Value::Text("x".into()).magnitude(), 0.0);
+    /// ```
+    #[must_use]
+    pub fn magnitude(&self) -> f64 {
+        self.numbers().fold(0.0, |m, x| m.max(x.abs()))
+    }
+
     /// Every number it holds, in order.
     fn numbers(&self) -> Box<dyn Iterator<Item = f64> + '_> {
         match self {
