@@ -463,11 +463,31 @@ fn main() -> ExitCode {
     };
     match result {
         Ok(text) => {
-            // A closed pipe (`luz key | head`) is not an error of ours: stop quietly.
+            // A closed pipe (`luz key | head`) is not an error of ours: stop quietly. Any other
+            // failure to write (a full disk, /dev/full) is reported, with exit code 1.
             use std::io::Write;
             let mut out = std::io::stdout().lock();
-            let _ = out.write_all(text.as_bytes()).and_then(|_| out.flush());
-            ExitCode::SUCCESS
+            match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+                    let message = match lang {
+                        luz::report::Lang::En => format!("cannot write the output: {e}"),
+                        luz::report::Lang::Pt => {
+                            let why = match e.kind() {
+                                std::io::ErrorKind::StorageFull => "sem espaço no dispositivo",
+                                std::io::ErrorKind::PermissionDenied => "permissão negada",
+                                _ => "erro de entrada e saída",
+                            };
+                            let code = e
+                                .raw_os_error()
+                                .map_or(String::new(), |c| format!(" (erro {c} do sistema)"));
+                            format!("não foi possível escrever a saída: {why}{code}")
+                        }
+                    };
+                    eprintln!("luz: {message}");
+                    ExitCode::from(1)
+                }
+                _ => ExitCode::SUCCESS,
+            }
         }
         Err(failure) => {
             eprintln!("luz: {}", failure.message(lang));

@@ -386,3 +386,51 @@ fn a_degenerate_camera_up_is_refused_naming_it() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// Output that cannot be written is reported (one line, exit 1), in the user's language; a
+/// closed pipe ends quietly with exit 0, as other Unix tools do.
+#[test]
+fn stdout_errors_are_reported_and_a_closed_pipe_is_quiet() {
+    if std::path::Path::new("/dev/full").exists() {
+        for (lang, needle) in [
+            ("en", "cannot write the output"),
+            ("pt", "não foi possível escrever a saída: sem espaço"),
+        ] {
+            let out = std::process::Command::new(assert_cmd::cargo::cargo_bin("luz"))
+                .args(["key", "--lang", lang])
+                .stdout(
+                    std::fs::OpenOptions::new()
+                        .write(true)
+                        .open("/dev/full")
+                        .unwrap(),
+                )
+                .output()
+                .unwrap();
+            assert_eq!(out.status.code(), Some(1));
+            let err = String::from_utf8_lossy(&out.stderr);
+            assert!(err.contains(needle) && err.lines().count() == 1, "{err}");
+        }
+    }
+    // A reader that takes one line and closes the pipe.
+    let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("luz"))
+        .arg("key")
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    {
+        use std::io::BufRead;
+        let mut first = String::new();
+        std::io::BufReader::new(child.stdout.take().unwrap())
+            .read_line(&mut first)
+            .unwrap();
+        assert!(!first.is_empty());
+    } // the read end is dropped here
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    assert!(
+        out.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
