@@ -287,6 +287,7 @@ enum Study {
 }
 
 fn main() -> ExitCode {
+    cli::output::remove_pending_on_signal();
     let args: Vec<std::ffi::OsString> = std::env::args_os().collect();
     let message_lang = cli::error_language(&args);
     let cli = match Cli::try_parse_from(&args) {

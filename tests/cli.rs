@@ -434,3 +434,91 @@ fn stdout_errors_are_reported_and_a_closed_pipe_is_quiet() {
         String::from_utf8_lossy(&out.stderr)
     );
 }
+
+/// `-o` writes only a new file or over a regular file: a FIFO, a symbolic link (even to a
+/// regular file), a directory or a missing directory is refused before any work, naming the
+/// flag, the path and what is there; nothing is left behind, and what was there is untouched.
+#[cfg(unix)]
+#[test]
+fn output_paths_that_are_not_regular_files_are_refused() {
+    let dir = std::env::temp_dir().join(format!("luz-out-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("d.png")).unwrap();
+    std::fs::write(dir.join("target.png"), b"keep").unwrap();
+    std::os::unix::fs::symlink(dir.join("target.png"), dir.join("l.png")).unwrap();
+    assert!(
+        std::process::Command::new("mkfifo")
+            .arg(dir.join("f.png"))
+            .status()
+            .unwrap()
+            .success()
+    );
+    let scene = format!(
+        "{}/exercises/scenes/four-spheres.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let room = format!(
+        "{}/exercises/rooms/unit-cube.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let listing = || {
+        let mut v: Vec<_> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        v.sort();
+        v
+    };
+    let before = listing();
+    for (name, what) in [
+        ("f.png", "is a FIFO"),
+        ("l.png", "is a symbolic link"),
+        ("d.png", "is a directory"),
+        ("none/x.png", "its directory does not exist"),
+    ] {
+        let path = dir.join(name);
+        let p = path.to_str().unwrap();
+        fails(
+            &["trace", &scene, "--width", "8", "--height", "6", "-o", p],
+            &format!("-o {p}: {what}"),
+        );
+        fails(&["radiosity", &room, "-o", p], &format!("-o {p}: {what}"));
+    }
+    fails_pt(
+        &["trace", &scene, "-o", dir.join("f.png").to_str().unwrap()],
+        "é um FIFO",
+    );
+    let svg = dir.join("l.svg");
+    std::os::unix::fs::symlink(dir.join("target.png"), &svg).unwrap();
+    fails(
+        &[
+            "study",
+            "sphere",
+            "--quick",
+            "--chart",
+            svg.to_str().unwrap(),
+        ],
+        "--chart",
+    );
+    std::fs::remove_file(&svg).unwrap();
+    assert_eq!(listing(), before, "something was created or removed");
+    assert_eq!(std::fs::read(dir.join("target.png")).unwrap(), b"keep");
+    // Over a regular file: replaced whole, with no temporary file left.
+    let out = dir.join("target.png");
+    luz()
+        .args([
+            "trace",
+            &scene,
+            "--width",
+            "8",
+            "--height",
+            "6",
+            "-o",
+            out.to_str().unwrap(),
+        ])
+        .assert()
+        .success();
+    assert_eq!(&std::fs::read(&out).unwrap()[1..4], b"PNG");
+    assert_eq!(listing(), before);
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -1,6 +1,7 @@
 //! The command-line front end: argument types and output formatting. It calls the library and
 //! formats what it returns; it computes nothing itself.
 
+pub mod output;
 pub mod solver;
 pub mod radiosity;
 pub mod study;
@@ -131,42 +132,7 @@ impl ImageFormat {
     }
 }
 
-/// Writes `bytes` to `path` atomically: to a temporary file beside it, then renamed over it, so
-/// an interrupted write never leaves a half-written file at `path`.
-pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), Failure> {
-    let dir = path
-        .parent()
-        .filter(|d| !d.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let name = path.file_name().ok_or_else(|| {
-        Failure::by(|l| {
-            format!(
-                "{} {}",
-                path.display(),
-                l.pick("is not a file name", "não é um nome de arquivo")
-            )
-        })
-    })?;
-    let tmp = dir.join(format!(
-        ".{}.{}.tmp",
-        name.to_string_lossy(),
-        std::process::id()
-    ));
-    let result = std::fs::write(&tmp, bytes).and_then(|_| std::fs::rename(&tmp, path));
-    if let Err(e) = result {
-        let _ = std::fs::remove_file(&tmp);
-        let why = io_problem(&e);
-        return Err(Failure::by(|l| {
-            format!(
-                "{} {}: {}",
-                l.pick("cannot write", "não foi possível gravar"),
-                path.display(),
-                why.get(l)
-            )
-        }));
-    }
-    Ok(())
-}
+pub use output::{OutputFile, write_atomically};
 
 /// The language for messages before the arguments are parsed: `--lang X` (or `--lang=X`)
 /// among them, else the locale variables.

@@ -1,6 +1,6 @@
 //! `luz radiosity ROOM.json`: build, compute form factors, solve, print, and optionally render.
 
-use super::{Failure, Format, ImageFormat, write_atomically};
+use super::{Failure, Format, ImageFormat, OutputFile, write_atomically};
 use luz::radiosity::solve::SolveOptions;
 use luz::radiosity::{FormFactorMethod, Room, RoomSolution, RoomSpec, Solver};
 use serde::Serialize;
@@ -80,6 +80,11 @@ fn auto_exposure(room: &Room, sol: &RoomSolution) -> f64 {
 /// Runs the command.
 pub fn run(a: &Args) -> Result<String, Failure> {
     let image_format = a.output.as_deref().map(ImageFormat::of).transpose()?;
+    let output = a
+        .output
+        .as_deref()
+        .map(|p| OutputFile::check("-o", p))
+        .transpose()?;
     let room = load(&a.room, a.subdivision)?;
     let opts = SolveOptions {
         tolerance: a.tolerance,
@@ -92,7 +97,8 @@ pub fn run(a: &Args) -> Result<String, Failure> {
     let sol = room.solve(&f, a.solver, &opts)?;
     let t_solve = t1.elapsed().as_secs_f64();
     let mut image_path = None;
-    if let (Some(path), Some(image_format)) = (&a.output, image_format) {
+    if let (Some(output), Some(image_format)) = (output, image_format) {
+        let path = output.path();
         let camera = room.camera.ok_or_else(|| {
             Failure::by(|l| {
                 format!(
@@ -110,7 +116,7 @@ pub fn run(a: &Args) -> Result<String, Failure> {
             None => auto_exposure(&room, &sol),
         };
         let image = room.render(&room.vertex_radiosity(&sol.radiosity), &camera)?;
-        write_atomically(path, &image_format.encode(&image, exposure)?)?;
+        write_atomically(&output, &image_format.encode(&image, exposure)?)?;
         image_path = Some(path.display().to_string());
     }
     let channels: Vec<ChannelOut> = sol

@@ -1,6 +1,6 @@
 //! `luz study intersect`: speed against accuracy of the intersection methods.
 
-use super::{Failure, Format, write_atomically};
+use super::{Failure, Format, OutputFile, write_atomically};
 use luz::study::table::Table;
 use luz::study::{CASES, IntersectStudy, Verdict, study_intersect};
 use std::fmt::Write;
@@ -181,9 +181,12 @@ pub fn family(
             format!("--chart {}: o gráfico é um arquivo SVG (.svg)", p.display()),
         ));
     }
+    let chart_file = chart_path
+        .map(|p| OutputFile::check("--chart", p))
+        .transpose()?;
     let table = run_family(name, quick)?;
-    if let Some(p) = chart_path {
-        write_atomically(p, chart(&table)?.as_bytes())?;
+    if let Some(file) = chart_file {
+        write_atomically(&file, chart(&table)?.as_bytes())?;
     }
     Ok(match format {
         TableFormat::Text => table.to_text(),
@@ -206,16 +209,19 @@ pub fn all(out: &std::path::Path, quick: bool) -> Result<String, Failure> {
         })
     })?;
     let mut summary = String::new();
-    for f in luz::study::FAMILIES {
+    // Every file is checked before the first family runs.
+    let files = luz::study::FAMILIES
+        .iter()
+        .map(|f| {
+            let file =
+                |ext: &str| OutputFile::check("--out", &out.join(format!("{}.{ext}", f.name)));
+            Ok((file("csv")?, file("svg")?))
+        })
+        .collect::<Result<Vec<_>, Failure>>()?;
+    for (f, (csv, svg)) in luz::study::FAMILIES.iter().zip(&files) {
         let table = (f.run)(luz::study::repetitions(quick));
-        write_atomically(
-            &out.join(format!("{}.csv", f.name)),
-            table.to_csv(false).as_bytes(),
-        )?;
-        write_atomically(
-            &out.join(format!("{}.svg", f.name)),
-            chart(&table)?.as_bytes(),
-        )?;
+        write_atomically(csv, table.to_csv(false).as_bytes())?;
+        write_atomically(svg, chart(&table)?.as_bytes())?;
         summary += &format!("{:<10} {}\n", f.name, f.what);
         for finding in &table.findings {
             summary += &format!("           - {finding}\n");

@@ -1,6 +1,6 @@
 //! `luz trace SCENE`: render a scene, or explain one pixel's ray tree.
 
-use super::{Failure, ImageFormat, write_atomically};
+use super::{Failure, ImageFormat, OutputFile, write_atomically};
 use luz::report::Lang;
 use luz::report::render::{Format, render};
 use luz::trace::RenderOptions;
@@ -95,6 +95,11 @@ pub fn run(a: &Args) -> Result<String, Failure> {
         ));
     }
     let image_format = a.output.as_deref().map(ImageFormat::of).transpose()?;
+    let output = a
+        .output
+        .as_deref()
+        .map(|p| OutputFile::check("-o", p))
+        .transpose()?;
     let text = std::fs::read_to_string(&a.scene)
         .map_err(|e| Failure::unreadable(("scene file", "o arquivo da cena"), &a.scene, &e))?;
     let named = |e: luz::Error| Failure::in_file(&a.scene, e);
@@ -113,7 +118,7 @@ pub fn run(a: &Args) -> Result<String, Failure> {
         let bold = a.format == Format::Text && std::io::stdout().is_terminal();
         return Ok(render(&[s], a.format, a.lang, bold)?);
     }
-    let (Some(output), Some(image_format)) = (a.output.as_ref(), image_format) else {
+    let (Some(output), Some(image_format)) = (output, image_format) else {
         return Err(Failure::new(
             "where to? give -o image.png (or .ppm), or --explain X,Y",
             "para onde? dê -o imagem.png (ou .ppm), ou --explain X,Y",
@@ -143,7 +148,7 @@ pub fn run(a: &Args) -> Result<String, Failure> {
     let seconds = start.elapsed().as_secs_f64();
     bar.finish_and_clear();
     let (width, height) = (scene.camera.width, scene.camera.height);
-    write_atomically(output, &image_format.encode_rgb8(width, height, &rgb)?)?;
+    write_atomically(&output, &image_format.encode_rgb8(width, height, &rgb)?)?;
     drop(rgb);
     if a.stats {
         let total = counts.total();
