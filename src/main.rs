@@ -69,7 +69,7 @@ enum Command {
         /// The room file (JSON; see the book's radiosity chapter).
         room: std::path::PathBuf,
         /// How to compute the form factors.
-        #[arg(long = "form-factors", value_enum, default_value_t = FfMethod::Hemicube)]
+        #[arg(long = "form-factors", value_enum, default_value_t = FfMethod::Auto)]
         form_factors: FfMethod,
         /// Hemicube resolution (cells per side of the top face, even).
         #[arg(long, default_value_t = 64)]
@@ -183,6 +183,8 @@ fn lang(choice: Option<LangChoice>) -> luz::report::Lang {
 
 #[derive(clap::ValueEnum, Clone, Copy, Debug)]
 enum FfMethod {
+    /// The exact method where nothing occludes (a convex room), the hemicube otherwise.
+    Auto,
     /// The contour integral (exact; ignores occlusion).
     Exact,
     /// The hemicube (with occlusion).
@@ -442,10 +444,13 @@ fn main() -> ExitCode {
                 cli::radiosity::run(&cli::radiosity::Args {
                     room,
                     method: match form_factors {
-                        FfMethod::Exact => luz::radiosity::FormFactorMethod::Exact { order },
-                        FfMethod::Hemicube => {
-                            luz::radiosity::FormFactorMethod::Hemicube { resolution }
-                        }
+                        FfMethod::Auto => cli::radiosity::MethodChoice::Auto { order, resolution },
+                        FfMethod::Exact => cli::radiosity::MethodChoice::Given(
+                            luz::radiosity::FormFactorMethod::Exact { order },
+                        ),
+                        FfMethod::Hemicube => cli::radiosity::MethodChoice::Given(
+                            luz::radiosity::FormFactorMethod::Hemicube { resolution },
+                        ),
                     },
                     solver: match solver {
                         SolverArg::Jacobi => luz::radiosity::Solver::Jacobi,

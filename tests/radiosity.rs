@@ -658,3 +658,55 @@ fn cornell_box_against_the_path_traced_reference() {
         }
     }
 }
+
+/// luz's default for the unit cube: nothing occludes, so the contour integral (exact) is chosen.
+/// At subdivision 1 it gives the 6-patch analytic solution (ρ = 0.5, ceiling E = 1, from the
+/// closed-form F of opposite unit squares, 0.19982489569838738, and F_adj = (1 − F_opp)/4,
+/// solved with sympy: ceiling 1.09090909811, floor 0.181745826108, walls 0.181836268946) to
+/// 10⁻⁵ (Gauss order 4 on squares that share an edge: 3.4 × 10⁻⁶); at the shipped subdivision 4 every row of F sums to 1 within 10⁻⁹ (the closed room
+/// creates no energy) and every patch is within 0.1 % (here 10⁻⁶) of the order-8 solution,
+/// where the hemicube at patch centres is off by up to 0.9 %.
+#[test]
+fn the_default_method_is_exact_in_the_unit_cube() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/exercises/rooms/unit-cube.json"
+    ))
+    .unwrap();
+    let mut spec = RoomSpec::from_json(&text).unwrap();
+    let solve = |room: &luz::radiosity::Room, method| {
+        let f = room.form_factors(method).unwrap();
+        let opts = SolveOptions {
+            tolerance: 1e-13,
+            ..SolveOptions::default()
+        };
+        (room.solve(&f, Solver::GaussSeidel, &opts).unwrap(), f)
+    };
+    spec.subdivision = 1;
+    let six = spec.build().unwrap();
+    let method = six.accurate_method(4, 64).unwrap();
+    assert_eq!(method, FormFactorMethod::Exact { order: 4 });
+    let (s, _) = solve(&six, method);
+    let analytic = [0.181745826108, 1.09090909811, 0.181836268946];
+    for (i, b) in s.radiosity.iter().enumerate() {
+        let want = analytic[i.min(2)];
+        assert!((b[0] - want).abs() < 1e-5 * want, "patch {i}: {} vs {want}", b[0]);
+    }
+    spec.subdivision = 4;
+    let room = spec.build().unwrap();
+    let (s, f) = solve(&room, room.accurate_method(4, 64).unwrap());
+    for i in 0..room.patches.len() {
+        assert!((f.row_sum(i) - 1.0).abs() < 1e-9, "row {i}: {}", f.row_sum(i));
+    }
+    let (fine, _) = solve(&room, FormFactorMethod::Exact { order: 8 });
+    let (hemicube, _) = solve(&room, FormFactorMethod::Hemicube { resolution: 64 });
+    let worst = |x: &luz::radiosity::RoomSolution| {
+        x.radiosity
+            .iter()
+            .zip(&fine.radiosity)
+            .map(|(a, b)| (a[0] / b[0] - 1.0).abs())
+            .fold(0.0, f64::max)
+    };
+    assert!(worst(&s) < 1e-6, "default: {}", worst(&s));
+    assert!(worst(&hemicube) > 5e-3, "the hemicube's centre error: {}", worst(&hemicube));
+}

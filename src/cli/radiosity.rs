@@ -8,10 +8,19 @@ use std::fmt::Write;
 use std::path::PathBuf;
 use std::time::Instant;
 
+/// How the form factors are chosen: by luz for the room ([`Room::accurate_method`]), or as given.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum MethodChoice {
+    /// The exact method where nothing occludes, the hemicube otherwise.
+    Auto { order: usize, resolution: usize },
+    /// The method the user named.
+    Given(FormFactorMethod),
+}
+
 /// The command's settings, as parsed.
 pub struct Args {
     pub room: PathBuf,
-    pub method: FormFactorMethod,
+    pub method: MethodChoice,
     pub solver: Solver,
     pub subdivision: Option<usize>,
     pub tolerance: f64,
@@ -44,6 +53,8 @@ struct Out<'a> {
     room: &'a str,
     patches: Vec<PatchOut<'a>>,
     form_factors: FormFactorMethod,
+    /// Whether luz chose the method for the room (`--form-factors auto`).
+    form_factors_chosen: bool,
     solver: Solver,
     channels: Vec<ChannelOut<'a>>,
     seconds_form_factors: f64,
@@ -90,8 +101,14 @@ pub fn run(a: &Args) -> Result<String, Failure> {
         tolerance: a.tolerance,
         max_iterations: a.max_iterations,
     };
+    let (method, chosen) = match a.method {
+        MethodChoice::Auto { order, resolution } => {
+            (room.accurate_method(order, resolution)?, true)
+        }
+        MethodChoice::Given(m) => (m, false),
+    };
     let t0 = Instant::now();
-    let f = room.form_factors(a.method)?;
+    let f = room.form_factors(method)?;
     let t_ff = t0.elapsed().as_secs_f64();
     let t1 = Instant::now();
     let sol = room.solve(&f, a.solver, &opts)?;
@@ -145,7 +162,8 @@ pub fn run(a: &Args) -> Result<String, Failure> {
                 radiosity: *b,
             })
             .collect(),
-        form_factors: a.method,
+        form_factors: method,
+        form_factors_chosen: chosen,
         solver: a.solver,
         channels,
         seconds_form_factors: t_ff,
@@ -166,6 +184,15 @@ fn text(o: &Out) -> String {
             format!("exact (contour integral, Gauss order {order}; ignores occlusion)")
         }
         FormFactorMethod::Hemicube { resolution } => format!("hemicube, resolution {resolution}"),
+    };
+    let method = match (o.form_factors_chosen, o.form_factors) {
+        (true, FormFactorMethod::Exact { .. }) => {
+            format!("{method}, chosen: nothing in the room occludes")
+        }
+        (true, FormFactorMethod::Hemicube { .. }) => {
+            format!("{method}, chosen: patches in the room occlude one another")
+        }
+        _ => method,
     };
     let _ = writeln!(
         s,

@@ -76,7 +76,7 @@ pub fn side_cell_delta(y: f64, z: f64, cell_area: f64) -> f64 {
     z * cell_area / (PI * s * s)
 }
 
-fn check_resolution(n: usize) -> Result<usize> {
+pub(crate) fn check_resolution(n: usize) -> Result<usize> {
     if n < 2 || !n.is_multiple_of(2) || n > 4096 {
         return Err(Error::Domain {
             name: "resolution",

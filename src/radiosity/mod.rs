@@ -162,6 +162,18 @@ pub enum FormFactorMethod {
     },
 }
 
+fn check_order(order: usize) -> Result<usize> {
+    if (1..=8).contains(&order) {
+        Ok(order)
+    } else {
+        Err(Error::Domain {
+            name: "order",
+            value: order as f64,
+            expected: "1 to 8 Gauss points per side",
+        })
+    }
+}
+
 fn location(i: usize, name: &Option<String>) -> Texts {
     Texts::by(|l| {
         let quad = l.pick("quad", "quadrilátero");
@@ -388,6 +400,68 @@ impl Room {
         self.patches.iter().map(|p| p.corners.to_vec()).collect()
     }
 
+    /// Whether no patch can hide part of another from it: every quad lies on or in front of the
+    /// plane of every other (to 10⁻⁹ of the room's size), as in a convex room seen from inside.
+    /// A segment between two points of such a room's surfaces crosses no other quad, so the
+    /// contour integral ([`FormFactorMethod::Exact`]), which ignores occlusion, is exact there.
+    ///
+    /// ```
+    /// use luz::radiosity::RoomSpec;
+    /// let cube = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/exercises/rooms/unit-cube.json"))?;
+    /// assert!(RoomSpec::from_json(&cube)?.build()?.nothing_occludes());
+    /// let cornell = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/exercises/rooms/cornell-box.json"))?;
+    /// assert!(!RoomSpec::from_json(&cornell)?.build()?.nothing_occludes()); // the blocks
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    #[must_use]
+    pub fn nothing_occludes(&self) -> bool {
+        let size = self
+            .vertices
+            .iter()
+            .fold(0.0f64, |m, v| m.max(v.abs().max_element()))
+            .max(f64::MIN_POSITIVE);
+        let tolerance = 1e-9 * size;
+        // One patch per quad gives its plane; every corner of every other quad is checked.
+        let mut planes: Vec<(usize, DVec3, DVec3)> = Vec::new();
+        for p in &self.patches {
+            if planes.last().is_none_or(|l| l.0 != p.quad) {
+                planes.push((p.quad, p.normal, p.corners[0]));
+            }
+        }
+        planes.iter().all(|&(qi, n, on)| {
+            self.patches
+                .iter()
+                .filter(|p| p.quad != qi)
+                .all(|p| p.corners.iter().all(|c| n.dot(*c - on) >= -tolerance))
+        })
+    }
+
+    /// The accurate form-factor method for this room, luz's default: the contour integral of
+    /// the given Gauss order where [`Room::nothing_occludes`] (exact there, where the hemicube
+    /// at patch centres is off by up to 0.9 % on the unit cube at any resolution), the
+    /// hemicube of the given resolution otherwise (it handles occlusion). Both settings are
+    /// checked, whichever is chosen. Errors: an order outside 1–8, a resolution that is odd or
+    /// outside 2–4096.
+    ///
+    /// ```
+    /// use luz::radiosity::{FormFactorMethod, RoomSpec};
+    /// let cube = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/exercises/rooms/unit-cube.json"))?;
+    /// let room = RoomSpec::from_json(&cube)?.build()?;
+    /// assert_eq!(room.accurate_method(4, 64)?, FormFactorMethod::Exact { order: 4 });
+    /// assert!(room.accurate_method(4, 33).is_err()); // checked, though not used here
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn accurate_method(&self, order: usize, resolution: usize) -> Result<FormFactorMethod> {
+        check_order(order)?;
+        hemicube::check_resolution(resolution)?;
+        Ok(if self.nothing_occludes() {
+            FormFactorMethod::Exact { order }
+        } else {
+            FormFactorMethod::Hemicube { resolution }
+        })
+    }
+
+
     /// The form-factor matrix, computed in parallel over the rows (rayon).
     /// Errors: bad method settings.
     ///
@@ -404,13 +478,7 @@ impl Room {
         let n = self.patches.len();
         let rows: Vec<Result<Vec<f64>>> = match method {
             FormFactorMethod::Exact { order } => {
-                if !(1..=8).contains(&order) {
-                    return Err(Error::Domain {
-                        name: "order",
-                        value: order as f64,
-                        expected: "1 to 8 Gauss points per side",
-                    });
-                }
+                check_order(order)?;
                 (0..n)
                     .into_par_iter()
                     .map(|i| {
