@@ -98,6 +98,19 @@ enum Command {
         /// Exposure of the render (default: the brightest non-emitting patch is white).
         #[arg(long)]
         exposure: Option<f64>,
+        /// Render width (overrides the room's camera).
+        #[arg(long)]
+        width: Option<usize>,
+        /// Render height (overrides the room's camera).
+        #[arg(long)]
+        height: Option<usize>,
+        /// Anti-aliasing: S × S samples per pixel, box-filtered (1 to 8).
+        #[arg(long, default_value_t = 3)]
+        samples: usize,
+        /// The memory the n × n form-factor matrix may take, in GiB (default: 80 % of the
+        /// memory available); a larger room is refused before anything is allocated.
+        #[arg(long = "max-memory", value_name = "GIB")]
+        max_memory: Option<f64>,
     },
     /// Render a scene with the Whitted ray tracer, or explain one pixel's ray tree.
     Trace {
@@ -428,8 +441,23 @@ fn main() -> ExitCode {
             format,
             output,
             exposure,
+            width,
+            height,
+            samples,
+            max_memory,
         } => {
-            if let Some(e) = exposure.filter(|e| !(e.is_finite() && *e > 0.0)) {
+            if let Some(m) = max_memory.filter(|m| !(m.is_finite() && *m > 0.0)) {
+                Err(Failure::by(|l| {
+                    format!(
+                        "--max-memory = {}: {}",
+                        l.num(m),
+                        l.pick(
+                            "expected a finite number of GiB > 0",
+                            "esperado um número finito de GiB > 0"
+                        )
+                    )
+                }))
+            } else if let Some(e) = exposure.filter(|e| !(e.is_finite() && *e > 0.0)) {
                 Err(Failure::by(|l| {
                     format!(
                         "--exposure = {}: {}",
@@ -463,6 +491,10 @@ fn main() -> ExitCode {
                     format,
                     output,
                     exposure,
+                    width,
+                    height,
+                    samples,
+                    max_memory_gib: max_memory,
                 })
             }
         }

@@ -212,3 +212,112 @@ fn the_exact_method_in_an_occluded_room_says_why_and_what_to_use() {
         assert!(out.stdout.is_empty());
     }
 }
+
+/// The render takes its size from --width/--height and is anti-aliased (--samples S, S × S
+/// per pixel): a lit square turned 30° on black has pixels between black and its colour along
+/// its edges with S = 3, none with S = 1. Bad settings are refused before the solve, naming
+/// the setting.
+#[test]
+fn the_render_has_a_size_and_smooth_edges() {
+    let dir = scratch("render");
+    let (c, s) = (30f64.to_radians().cos(), 30f64.to_radians().sin());
+    let corner = |x: f64, y: f64| format!("[{}, {}, 0]", c * x - s * y, s * x + c * y);
+    let square = write(
+        &dir,
+        "square.json",
+        &format!(
+            r#"{{ "quads": [ {{ "corners": [{}, {}, {}, {}], "reflectance": 0, "emission": 1 }} ],
+            "camera": {{ "position": [0,0,4], "look_at": [0,0,0], "up": [0,1,0], "vfov": 40,
+            "width": 16, "height": 16 }} }}"#,
+            corner(-1.0, -1.0),
+            corner(1.0, -1.0),
+            corner(1.0, 1.0),
+            corner(-1.0, 1.0)
+        ),
+    );
+    let png = dir.join("c.png");
+    let between = |samples: &str| {
+        luz()
+            .args([
+                "radiosity",
+                square.to_str().unwrap(),
+                "--width",
+                "40",
+                "--height",
+                "30",
+            ])
+            .args(["--samples", samples, "--exposure", "1", "-o"])
+            .arg(&png)
+            .assert()
+            .success();
+        let decoder = png::Decoder::new(std::fs::File::open(&png).unwrap());
+        let mut reader = decoder.read_info().unwrap();
+        let mut buf = vec![0; reader.output_buffer_size()];
+        let info = reader.next_frame(&mut buf).unwrap();
+        assert_eq!((info.width, info.height), (40, 30));
+        buf[..info.buffer_size()]
+            .iter()
+            .filter(|&&v| v > 0 && v < 255)
+            .count()
+    };
+    assert_eq!(between("1"), 0);
+    assert!(between("3") > 20, "{}", between("3"));
+    let png = png.to_str().unwrap();
+    fails_with(
+        &[
+            "radiosity",
+            &room("unit-cube.json"),
+            "--samples",
+            "9",
+            "-o",
+            png,
+        ],
+        "samples = 9",
+    );
+    fails_with(
+        &[
+            "radiosity",
+            &room("unit-cube.json"),
+            "--width",
+            "4096",
+            "--height",
+            "4096",
+            "-o",
+            png,
+        ],
+        "at most 2²⁶ samples",
+    );
+}
+
+/// A room whose form-factor matrix would pass the memory limit is refused before anything is
+/// allocated (at once, exit 2), naming the patch count, the memory and how to raise the limit.
+#[test]
+fn a_room_too_large_for_memory_is_refused_before_the_work() {
+    // 6 quads × 32² = 6144 patches: 6144² × 8 B = 0.28 GiB.
+    fails_with(
+        &[
+            "radiosity",
+            &room("unit-cube.json"),
+            "--subdivision",
+            "32",
+            "--max-memory",
+            "0.25",
+        ],
+        "6144 patches need a 6144 × 6144 form-factor matrix of 0.29 GiB, over the limit of 0.25 GiB",
+    );
+    fails_with(
+        &["radiosity", &room("unit-cube.json"), "--max-memory=-1"],
+        "--max-memory = -1",
+    );
+    luz()
+        .args([
+            "radiosity",
+            &room("unit-cube.json"),
+            "--subdivision",
+            "2",
+            "--max-memory",
+            "0.25",
+        ])
+        .assert()
+        .success();
+}

@@ -690,13 +690,21 @@ fn the_default_method_is_exact_in_the_unit_cube() {
     let analytic = [0.181745826108, 1.09090909811, 0.181836268946];
     for (i, b) in s.radiosity.iter().enumerate() {
         let want = analytic[i.min(2)];
-        assert!((b[0] - want).abs() < 1e-5 * want, "patch {i}: {} vs {want}", b[0]);
+        assert!(
+            (b[0] - want).abs() < 1e-5 * want,
+            "patch {i}: {} vs {want}",
+            b[0]
+        );
     }
     spec.subdivision = 4;
     let room = spec.build().unwrap();
     let (s, f) = solve(&room, room.accurate_method(4, 64).unwrap());
     for i in 0..room.patches.len() {
-        assert!((f.row_sum(i) - 1.0).abs() < 1e-9, "row {i}: {}", f.row_sum(i));
+        assert!(
+            (f.row_sum(i) - 1.0).abs() < 1e-9,
+            "row {i}: {}",
+            f.row_sum(i)
+        );
     }
     let (fine, _) = solve(&room, FormFactorMethod::Exact { order: 8 });
     let (hemicube, _) = solve(&room, FormFactorMethod::Hemicube { resolution: 64 });
@@ -708,5 +716,9 @@ fn the_default_method_is_exact_in_the_unit_cube() {
             .fold(0.0, f64::max)
     };
     assert!(worst(&s) < 1e-6, "default: {}", worst(&s));
-    assert!(worst(&hemicube) > 5e-3, "the hemicube's centre error: {}", worst(&hemicube));
+    assert!(
+        worst(&hemicube) > 5e-3,
+        "the hemicube's centre error: {}",
+        worst(&hemicube)
+    );
 }

@@ -3,6 +3,7 @@
 use super::{Failure, Format, ImageFormat, OutputFile, write_atomically};
 use luz::radiosity::solve::SolveOptions;
 use luz::radiosity::{FormFactorMethod, Room, RoomSolution, RoomSpec, Solver};
+use luz::report::Lang;
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -28,6 +29,13 @@ pub struct Args {
     pub format: Format,
     pub output: Option<PathBuf>,
     pub exposure: Option<f64>,
+    /// Overrides of the camera's image size.
+    pub width: Option<usize>,
+    pub height: Option<usize>,
+    /// Anti-aliasing samples per pixel side.
+    pub samples: usize,
+    /// The memory the form-factor matrix may take, in GiB (default: 80 % of what is available).
+    pub max_memory_gib: Option<f64>,
 }
 
 #[derive(Serialize)]
@@ -76,6 +84,50 @@ pub fn load(path: &std::path::Path, subdivision: Option<usize>) -> Result<Room, 
     spec.build().map_err(|e| Failure::in_file(path, e))
 }
 
+/// The memory luz may give the form-factor matrix by default: 80 % of what the system reports
+/// available (`MemAvailable` in /proc/meminfo), or 4 GiB where that cannot be read.
+fn default_memory_limit() -> u64 {
+    std::fs::read_to_string("/proc/meminfo")
+        .ok()
+        .and_then(|m| {
+            m.lines()
+                .find_map(|l| l.strip_prefix("MemAvailable:"))
+                .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<u64>().ok())
+        })
+        .map_or(4 << 30, |kib| kib * 1024 / 5 * 4)
+}
+
+/// Refuses, before anything is allocated, a room whose n × n form-factor matrix needs more
+/// than the limit (`--max-memory` GiB, or [`default_memory_limit`]), naming the patch count,
+/// the memory needed, the limit and how to change it.
+fn check_matrix_memory(patches: usize, max_gib: Option<f64>) -> Result<(), Failure> {
+    let need = luz::radiosity::form_factor_matrix::FormFactors::bytes_for(patches);
+    let limit = max_gib.map_or_else(default_memory_limit, |g| (g * (1u64 << 30) as f64) as u64);
+    if need <= limit {
+        return Ok(());
+    }
+    let gib = |b: u64| b as f64 / (1u64 << 30) as f64;
+    let (need, limit) = (gib(need), gib(limit));
+    Err(Failure::by(move |l| {
+        let (need, limit) = (
+            l.num((need * 100.0).ceil() / 100.0),
+            l.num((limit * 100.0).floor() / 100.0),
+        );
+        match l {
+            Lang::En => format!(
+                "{patches} patches need a {patches} × {patches} form-factor matrix of {need} GiB, \
+                 over the limit of {limit} GiB: lower --subdivision, or raise the limit with \
+                 --max-memory GIB if the machine has the memory"
+            ),
+            Lang::Pt => format!(
+                "{patches} retalhos precisam de uma matriz de fatores de forma {patches} × {patches} \
+                 de {need} GiB, acima do limite de {limit} GiB: reduza --subdivision, ou aumente o \
+                 limite com --max-memory GIB se a máquina tiver a memória"
+            ),
+        }
+    }))
+}
+
 /// The exposure that maps the brightest non-emitting patch to white.
 fn auto_exposure(room: &Room, sol: &RoomSolution) -> f64 {
     let peak = room
@@ -101,6 +153,29 @@ pub fn run(a: &Args) -> Result<String, Failure> {
         tolerance: a.tolerance,
         max_iterations: a.max_iterations,
     };
+    // The render's camera and settings, checked before any work.
+    let camera = match &output {
+        Some(_) => {
+            let mut camera = room.camera.ok_or_else(|| {
+                Failure::by(|l| {
+                    format!(
+                        "{}: {}",
+                        a.room.display(),
+                        l.pick(
+                            "the room has no \"camera\", so it cannot be rendered (add one, or drop -o)",
+                            "a sala não tem \"camera\", então não pode ser desenhada (acrescente uma, ou tire o -o)"
+                        )
+                    )
+                })
+            })?;
+            camera.width = a.width.unwrap_or(camera.width);
+            camera.height = a.height.unwrap_or(camera.height);
+            Room::check_render(&camera, a.samples)?;
+            Some(camera)
+        }
+        None => None,
+    };
+    check_matrix_memory(room.patches.len(), a.max_memory_gib)?;
     let (method, chosen) = match a.method {
         MethodChoice::Auto { order, resolution } => {
             (room.accurate_method(order, resolution)?, true)
@@ -114,25 +189,14 @@ pub fn run(a: &Args) -> Result<String, Failure> {
     let sol = room.solve(&f, a.solver, &opts)?;
     let t_solve = t1.elapsed().as_secs_f64();
     let mut image_path = None;
-    if let (Some(output), Some(image_format)) = (output, image_format) {
+    if let (Some(output), Some(image_format), Some(camera)) = (output, image_format, camera) {
         let path = output.path();
-        let camera = room.camera.ok_or_else(|| {
-            Failure::by(|l| {
-                format!(
-                    "{}: {}",
-                    a.room.display(),
-                    l.pick(
-                        "the room has no \"camera\", so it cannot be rendered (add one, or drop -o)",
-                        "a sala não tem \"camera\", então não pode ser desenhada (acrescente uma, ou tire o -o)"
-                    )
-                )
-            })
-        })?;
         let exposure = match a.exposure {
             Some(e) => e,
             None => auto_exposure(&room, &sol),
         };
-        let image = room.render(&room.vertex_radiosity(&sol.radiosity), &camera)?;
+        let image =
+            room.render_antialiased(&room.vertex_radiosity(&sol.radiosity), &camera, a.samples)?;
         write_atomically(&output, &image_format.encode(&image, exposure)?)?;
         image_path = Some(path.display().to_string());
     }

@@ -111,6 +111,32 @@ impl FormFactors {
         &mut self.data[i * n..(i + 1) * n]
     }
 
+    /// The rows, mutable, for filling in parallel.
+    ///
+    /// ```
+    /// use luz::radiosity::form_factor_matrix::FormFactors;
+    /// use rayon::prelude::*;
+    /// let mut f = FormFactors::zeros(3);
+    /// f.rows_mut().enumerate().for_each(|(i, row)| row[0] = i as f64);
+    /// assert_eq!(f.get(2, 0), 2.0);
+    /// ```
+    pub fn rows_mut(&mut self) -> impl rayon::iter::IndexedParallelIterator<Item = &mut [f64]> {
+        use rayon::prelude::*;
+        let n = self.n.max(1);
+        self.data.par_chunks_mut(n)
+    }
+
+    /// The bytes an n × n matrix takes: 8 n² (saturating).
+    ///
+    /// ```
+    /// use luz::radiosity::form_factor_matrix::FormFactors;
+    /// assert_eq!(FormFactors::bytes_for(2736), 59_885_568);
+    /// ```
+    #[must_use]
+    pub fn bytes_for(n: usize) -> u64 {
+        (n as u64).saturating_mul(n as u64).saturating_mul(8)
+    }
+
     /// Σ_j F_ij: 1 for a patch in a closed room, less in an open one.
     ///
     /// ```

@@ -461,7 +461,6 @@ impl Room {
         })
     }
 
-
     /// The form-factor matrix, computed in parallel over the rows (rayon).
     /// Errors: bad method settings.
     ///
@@ -476,42 +475,33 @@ impl Room {
     /// ```
     pub fn form_factors(&self, method: FormFactorMethod) -> Result<FormFactors> {
         let n = self.patches.len();
-        let rows: Vec<Result<Vec<f64>>> = match method {
+        // Each row is computed straight into the matrix: the n × n values exist once.
+        let mut f = FormFactors::zeros(n);
+        match method {
             FormFactorMethod::Exact { order } => {
                 check_order(order)?;
-                (0..n)
-                    .into_par_iter()
-                    .map(|i| {
-                        let pi = &self.patches[i];
-                        (0..n)
-                            .map(|j| {
-                                let pj = &self.patches[j];
-                                if i == j || pi.quad == pj.quad {
-                                    // A planar patch sees neither itself nor its coplanar siblings.
-                                    Ok(0.0)
-                                } else {
-                                    form_factor::patch_to_patch(&pi.corners, &pj.corners, order)
-                                }
-                            })
-                            .collect()
-                    })
-                    .collect()
+                f.rows_mut().enumerate().try_for_each(|(i, row)| {
+                    let pi = &self.patches[i];
+                    for (j, pj) in self.patches.iter().enumerate() {
+                        row[j] = if i == j || pi.quad == pj.quad {
+                            // A planar patch sees neither itself nor its coplanar siblings.
+                            0.0
+                        } else {
+                            form_factor::patch_to_patch(&pi.corners, &pj.corners, order)?
+                        };
+                    }
+                    Ok::<(), Error>(())
+                })?;
             }
             FormFactorMethod::Hemicube { resolution } => {
                 let cube = hemicube::Hemicube::new(resolution)?;
                 let polys = self.polygons();
-                (0..n)
-                    .into_par_iter()
-                    .map(|i| {
-                        let p = &self.patches[i];
-                        cube.form_factors(p.center, p.normal, &polys, Some(i))
-                    })
-                    .collect()
+                f.rows_mut().enumerate().try_for_each(|(i, row)| {
+                    let p = &self.patches[i];
+                    row.copy_from_slice(&cube.form_factors(p.center, p.normal, &polys, Some(i))?);
+                    Ok::<(), Error>(())
+                })?;
             }
-        };
-        let mut f = FormFactors::zeros(n);
-        for (i, row) in rows.into_iter().enumerate() {
-            f.row_mut(i).copy_from_slice(&row?);
         }
         if let FormFactorMethod::Exact { .. } = method
             && let Some(i) = (0..n).find(|&i| f.row_sum(i) > 1.0 + 1e-9)
@@ -697,6 +687,94 @@ impl Room {
                     });
                     image.set(x, y, rgb);
                 });
+            }
+        }
+        Ok(image)
+    }
+
+    /// Checks the settings of [`Room::render_antialiased`] before any work: the camera, and
+    /// S in 1–8 with at most 2²⁶ samples in all.
+    ///
+    /// ```
+    /// use luz::{camera::Camera, radiosity::Room};
+    /// use glam::DVec3;
+    /// let cam = Camera::new(DVec3::Z, DVec3::ZERO, DVec3::Y, 60.0, 4096, 4096)?;
+    /// assert!(Room::check_render(&cam, 2).is_ok());
+    /// assert!(Room::check_render(&cam, 3).is_err()); // 151 million samples
+    /// assert!(Room::check_render(&cam, 0).is_err());
+    /// # Ok::<(), luz::Error>(())
+    /// ```
+    pub fn check_render(camera: &Camera, samples: usize) -> Result<()> {
+        if !(1..=8).contains(&samples) {
+            return Err(Error::Domain {
+                name: "samples",
+                value: samples as f64,
+                expected: "1 to 8 samples per pixel side",
+            });
+        }
+        camera.validate()?;
+        let total = (camera.width * camera.height).saturating_mul(samples * samples);
+        if total > 1 << 26 {
+            return Err(Error::Domain {
+                name: "samples",
+                value: samples as f64,
+                expected: "at most 2²⁶ samples in all (width × height × samples²): lower the samples or the image size",
+            });
+        }
+        Ok(())
+    }
+
+    /// [`Room::render`] anti-aliased: rendered at S × S samples per pixel (the camera's size
+    /// times S) and each pixel the mean of its S × S block (a box filter), so edges are smooth.
+    /// S = 1 is [`Room::render`]. Errors: S outside 1–8, more than 2²⁶ samples in all (the
+    /// limit keeps the supersampled frame under 1.6 GB; lower S or the size), the camera's.
+    ///
+    /// ```
+    /// use luz::{camera::Camera, radiosity::RoomSpec};
+    /// use glam::DVec3;
+    /// let spec = RoomSpec::from_json(r#"{ "quads": [
+    ///   { "corners": [[-1,-1,0],[1,-1,0],[1,1,0],[-1,1,0]], "reflectance": 0.5 } ] }"#)?;
+    /// let room = spec.build()?;
+    /// let cam = Camera::new(DVec3::new(0.0, 0.0, 3.0), DVec3::ZERO, DVec3::Y, 60.0, 16, 16)?;
+    /// let v = vec![[0.5; 3]; room.vertices.len()];
+    /// let im = room.render_antialiased(&v, &cam, 3)?;
+    /// assert_eq!(im.pixel(8, 8), [0.5; 3]);
+    /// // The square's edge falls inside some pixels: partly covered, between 0 and 0.5.
+    /// let partial = (0..16).any(|x| (0..16).any(|y| { let c = im.pixel(x, y)[0]; c > 0.0 && c < 0.5 }));
+    /// assert!(partial);
+    /// # Ok::<(), luz::Error>(())
+    /// ```
+    pub fn render_antialiased(
+        &self,
+        vertex_radiosity: &[[f64; 3]],
+        camera: &Camera,
+        samples: usize,
+    ) -> Result<Image> {
+        Self::check_render(camera, samples)?;
+        let (s, w, h) = (samples, camera.width, camera.height);
+        if s == 1 {
+            return self.render(vertex_radiosity, camera);
+        }
+        let big = Camera {
+            width: w * s,
+            height: h * s,
+            ..*camera
+        };
+        let fine = self.render(vertex_radiosity, &big)?;
+        let mut image = Image::new(w, h)?;
+        let weight = 1.0 / (s * s) as f64;
+        for y in 0..h {
+            for x in 0..w {
+                let mut sum = [0.0; 3];
+                for j in 0..s {
+                    for i in 0..s {
+                        let p = fine.pixel(x * s + i, y * s + j);
+                        for c in 0..3 {
+                            sum[c] += p[c];
+                        }
+                    }
+                }
+                image.set(x, y, sum.map(|v| v * weight));
             }
         }
         Ok(image)

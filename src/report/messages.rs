@@ -89,6 +89,10 @@ pub(crate) const PHRASES: &[(&str, &str)] = &[
         "1 to 8 Gauss points per side",
         "1 a 8 pontos de Gauss por lado",
     ),
+    (
+        "1 to 8 samples per pixel side",
+        "1 a 8 amostras por lado do pixel",
+    ),
     ("a delta form factor ≥ 0", "um fator de forma elementar ≥ 0"),
     ("a finite angle in rad", "um ângulo finito em rad"),
     (
@@ -127,6 +131,10 @@ pub(crate) const PHRASES: &[(&str, &str)] = &[
         "um número inteiro par, de 2 a 4096",
     ),
     ("at least 1 cell per side", "ao menos 1 célula por lado"),
+    (
+        "at most 2²⁶ samples in all (width × height × samples²): lower the samples or the image size",
+        "no máximo 2²⁶ amostras ao todo (largura × altura × amostras²): reduza as amostras ou o tamanho da imagem",
+    ),
     ("at least 1 point", "ao menos 1 ponto"),
     ("at least 1 sample", "ao menos 1 amostra"),
     ("at least 1 × 1 pixels", "ao menos 1 × 1 pixels"),
