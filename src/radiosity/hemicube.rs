@@ -49,6 +49,14 @@ pub fn faces(poly: &[DVec3], p: DVec3) -> bool {
     n.dot(p - poly[0]) > 0.0
 }
 
+/// Buffers the scan conversion reuses from polygon to polygon (no allocation per polygon).
+#[derive(Default)]
+struct Scratch {
+    local: Vec<DVec3>,
+    clipped: Vec<DVec3>,
+    proj: Vec<(f64, f64)>,
+}
+
 /// The item buffer's mark for a cell that sees nothing, or the back of a polygon.
 const NO_RECEIVER: usize = usize::MAX;
 
@@ -263,15 +271,28 @@ impl Hemicube {
                 }
             })
             .collect();
+        // A polygon wholly below the hemicube's base (every corner at or behind the patch's
+        // plane) projects onto no cell of any face (rows start at t > 0): skip it once.
+        let ahead: Vec<usize> = (0..polygons.len())
+            .filter(|&id| Some(id) != skip)
+            .filter(|&id| polygons[id].iter().any(|p| (*p - center).dot(w) > 0.0))
+            .collect();
+        let mut scratch = Scratch::default();
         for face in &cube_faces {
             let rows = if face.side { n / 2 } else { n };
             depth[..rows * n].fill(f64::INFINITY);
             item[..rows * n].fill(NO_RECEIVER);
-            for (id, poly) in polygons.iter().enumerate() {
-                if Some(id) == skip {
-                    continue;
-                }
-                self.rasterize(face, center, poly, marks[id], rows, &mut depth, &mut item);
+            for &id in &ahead {
+                self.rasterize(
+                    face,
+                    center,
+                    &polygons[id],
+                    marks[id],
+                    rows,
+                    &mut scratch,
+                    &mut depth,
+                    &mut item,
+                );
             }
             let deltas = if face.side { &self.side } else { &self.top };
             for (cell, &id) in item[..rows * n].iter().enumerate() {
@@ -293,19 +314,35 @@ impl Hemicube {
         poly: &[DVec3],
         id: usize,
         rows: usize,
+        scratch: &mut Scratch,
         depth: &mut [f64],
         item: &mut [usize],
     ) {
         let n = self.n;
         // Local coordinates (s·z, t·z, z) of the vertices.
-        let local: Vec<DVec3> = poly
-            .iter()
-            .map(|p| {
-                let d = *p - center;
-                DVec3::new(d.dot(face.right), d.dot(face.up), d.dot(face.forward))
-            })
-            .collect();
-        if local.len() < 3 {
+        let Scratch {
+            local,
+            clipped,
+            proj,
+        } = scratch;
+        local.clear();
+        local.extend(poly.iter().map(|p| {
+            let d = *p - center;
+            DVec3::new(d.dot(face.right), d.dot(face.up), d.dot(face.forward))
+        }));
+        if local.len() < 3 || local.iter().all(|p| p.z <= 0.0) {
+            return; // degenerate, or wholly behind the face: clipped away below
+        }
+        // Wholly beyond one side of the face's frustum (s > 1, s < −1, t > 1, or t below the
+        // face's lowest row): those inequalities are linear, so the clipped polygon keeps them
+        // and covers no cell centre.
+        let all = |f: fn(&DVec3) -> bool| local.iter().all(f);
+        let below = if face.side {
+            all(|p| p.y < 0.0)
+        } else {
+            all(|p| p.y < -p.z)
+        };
+        if below || all(|p| p.x > p.z) || all(|p| p.x < -p.z) || all(|p| p.y > p.z) {
             return;
         }
         // The polygon's plane in local coordinates: m·X = k.
@@ -319,7 +356,7 @@ impl Hemicube {
             .iter()
             .fold(0.0f64, |a, p| a.max(p.abs().max_element()));
         let eps = 1e-9 * scale.max(1e-300);
-        let mut clipped = Vec::with_capacity(local.len() + 2);
+        clipped.clear();
         for i in 0..local.len() {
             let (a, b) = (local[i], local[(i + 1) % local.len()]);
             let (ina, inb) = (a.z >= eps, b.z >= eps);
@@ -333,7 +370,8 @@ impl Hemicube {
         if clipped.len() < 3 {
             return;
         }
-        let proj: Vec<(f64, f64)> = clipped.iter().map(|p| (p.x / p.z, p.y / p.z)).collect();
+        proj.clear();
+        proj.extend(clipped.iter().map(|p| (p.x / p.z, p.y / p.z)));
         let h = 2.0 / n as f64;
         let t_lo = if face.side { 0.0 } else { -1.0 };
         let (pt_min, pt_max) = proj

@@ -564,21 +564,35 @@ impl Room {
         let areas: Vec<f64> = self.patches.iter().map(|p| p.area).collect();
         let mut reports = Vec::new();
         let mut radiosity = vec![[0.0; 3]; self.patches.len()];
-        for c in 0..channels {
-            let e: Vec<f64> = self.patches.iter().map(|p| p.emission[c]).collect();
-            let rho: Vec<f64> = self.patches.iter().map(|p| p.reflectance[c]).collect();
-            let s = match solver {
-                Solver::Jacobi => solve::jacobi(f, &e, &rho, opts),
-                Solver::GaussSeidel => solve::gauss_seidel(f, &e, &rho, opts),
-                Solver::Progressive => solve::progressive(f, &e, &rho, &areas, opts),
+        let e: Vec<Vec<f64>> = (0..channels)
+            .map(|c| self.patches.iter().map(|p| p.emission[c]).collect())
+            .collect();
+        let rho: Vec<Vec<f64>> = (0..channels)
+            .map(|c| self.patches.iter().map(|p| p.reflectance[c]).collect())
+            .collect();
+        let described = |err| match err {
+            Error::Invalid { location, problem } => Error::Invalid {
+                location: self.describe(location),
+                problem,
+            },
+            other => other,
+        };
+        // Gauss–Seidel sweeps all channels together (one read of F per sweep).
+        let solutions: Vec<solve::Solution> = match solver {
+            Solver::GaussSeidel => {
+                let e: Vec<&[f64]> = e.iter().map(|x| &x[..]).collect();
+                let rho: Vec<&[f64]> = rho.iter().map(|x| &x[..]).collect();
+                solve::gauss_seidel_channels(f, &e, &rho, opts)
             }
-            .map_err(|err| match err {
-                Error::Invalid { location, problem } => Error::Invalid {
-                    location: self.describe(location),
-                    problem,
-                },
-                other => other,
-            })?;
+            Solver::Jacobi => (0..channels)
+                .map(|c| solve::jacobi(f, &e[c], &rho[c], opts))
+                .collect(),
+            Solver::Progressive => (0..channels)
+                .map(|c| solve::progressive(f, &e[c], &rho[c], &areas, opts))
+                .collect(),
+        }
+        .map_err(described)?;
+        for (c, s) in solutions.into_iter().enumerate() {
             for (i, b) in s.radiosity.iter().enumerate() {
                 if grey {
                     radiosity[i] = [*b; 3];

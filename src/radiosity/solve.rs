@@ -51,7 +51,32 @@ pub struct Solution {
 
 /// Checks the inputs: sizes, E ≥ 0, 0 ≤ ρ < 1, F ≥ 0 with row sums ≤ 1 (+1e-9 for rounding).
 fn check(f: &FormFactors, e: &[f64], rho: &[f64], opts: &SolveOptions) -> Result<()> {
-    let n = f.len();
+    check_options(opts)?;
+    check_channel(f.len(), e, rho)?;
+    check_matrix(f)
+}
+
+/// A tolerance > 0 and at least one iteration, each named.
+fn check_options(opts: &SolveOptions) -> Result<()> {
+    if !(opts.tolerance.is_finite() && opts.tolerance > 0.0) {
+        return Err(Error::Domain {
+            name: "tolerance",
+            value: opts.tolerance,
+            expected: "a finite number > 0",
+        });
+    }
+    if opts.max_iterations == 0 {
+        return Err(Error::Domain {
+            name: "max_iterations",
+            value: 0.0,
+            expected: "at least one iteration",
+        });
+    }
+    Ok(())
+}
+
+/// One channel's E ≥ 0 and 0 ≤ ρ < 1, n of each.
+fn check_channel(n: usize, e: &[f64], rho: &[f64]) -> Result<()> {
     if e.len() != n || rho.len() != n {
         let (ne, nr) = (e.len(), rho.len());
         return Err(Error::invalid(
@@ -92,45 +117,48 @@ fn check(f: &FormFactors, e: &[f64], rho: &[f64], opts: &SolveOptions) -> Result
                 }),
             ));
         }
-        let row = f.row(i);
-        if let Some(j) = row.iter().position(|x| !(x.is_finite() && *x >= 0.0)) {
-            return Err(Error::invalid(
-                Texts::by(|l| format!("{} F[{i}][{j}]", l.pick("form factor", "fator de forma"))),
-                Texts::by(|l| {
-                    format!(
-                        "= {} ({} ≥ 0)",
-                        l.num(row[j]),
-                        l.pick("expected a finite number", "esperado um número finito")
-                    )
-                }),
-            ));
-        }
-        let sum: f64 = row.iter().sum();
-        if sum > 1.0 + 1e-9 {
-            return Err(Error::invalid(
-                patch(i),
-                Texts::by(|l| {
-                    format!(
-                        "{} {} > 1{}",
-                        l.pick("its form factors sum to", "seus fatores de forma somam"),
-                        l.num(sum),
-                        l.pick(
-                            ", which creates energy: the system may diverge",
-                            ", o que cria energia: o sistema pode divergir"
-                        )
-                    )
-                }),
-            ));
-        }
-    }
-    if !(opts.tolerance.is_finite() && opts.tolerance > 0.0) || opts.max_iterations == 0 {
-        return Err(Error::Domain {
-            name: "tolerance",
-            value: opts.tolerance,
-            expected: "a tolerance > 0 and at least one iteration",
-        });
     }
     Ok(())
+}
+
+/// F ≥ 0, finite, rows summing to at most 1 + 10⁻⁹; rows checked in parallel, the first bad
+/// row reported.
+fn check_matrix(f: &FormFactors) -> Result<()> {
+    let bad = (0..f.len()).into_par_iter().find_first(|&i| {
+        let row = f.row(i);
+        row.iter().any(|x| !(x.is_finite() && *x >= 0.0)) || row.iter().sum::<f64>() > 1.0 + 1e-9
+    });
+    let Some(i) = bad else {
+        return Ok(());
+    };
+    let row = f.row(i);
+    if let Some(j) = row.iter().position(|x| !(x.is_finite() && *x >= 0.0)) {
+        return Err(Error::invalid(
+            Texts::by(|l| format!("{} F[{i}][{j}]", l.pick("form factor", "fator de forma"))),
+            Texts::by(|l| {
+                format!(
+                    "= {} ({} ≥ 0)",
+                    l.num(row[j]),
+                    l.pick("expected a finite number", "esperado um número finito")
+                )
+            }),
+        ));
+    }
+    let sum: f64 = row.iter().sum();
+    Err(Error::invalid(
+        patch(i),
+        Texts::by(|l| {
+            format!(
+                "{} {} > 1{}",
+                l.pick("its form factors sum to", "seus fatores de forma somam"),
+                l.num(sum),
+                l.pick(
+                    ", which creates energy: the system may diverge",
+                    ", o que cria energia: o sistema pode divergir"
+                )
+            )
+        }),
+    ))
 }
 
 /// max_i |E_i + ρ_i Σ_j F_ij B_j − B_i|.
@@ -145,12 +173,35 @@ pub fn residual(f: &FormFactors, e: &[f64], rho: &[f64], b: &[f64]) -> f64 {
     (0..f.len())
         .into_par_iter()
         .map(|i| (e[i] + rho[i] * gather(f.row(i), b) - b[i]).abs())
-        .reduce(|| 0.0, f64::max)
+        .reduce(|| 0.0, max_or_nan)
 }
 
-/// Σ_j F_ij B_j for one row.
+/// The larger of two residuals, NaN if either is (`f64::max` would drop a NaN and let a
+/// broken iteration pass for converged).
+fn max_or_nan(a: f64, b: f64) -> f64 {
+    if a.is_nan() || b.is_nan() {
+        f64::NAN
+    } else {
+        a.max(b)
+    }
+}
+
+/// Σ_j F_ij B_j for one row, in four running sums (independent additions the processor can
+/// overlap, several times faster than one chain; the rounding differs from a single sum's by a
+/// few ulps, far below any tolerance).
 fn gather(row: &[f64], b: &[f64]) -> f64 {
-    row.iter().zip(b).map(|(fij, bj)| fij * bj).sum()
+    let n = row.len().min(b.len());
+    let (row, b) = (&row[..n], &b[..n]);
+    let mut acc = [0.0; 4];
+    let (rc, rr) = row.split_at(n - n % 4);
+    let (bc, br) = b.split_at(n - n % 4);
+    for (r4, b4) in rc.chunks_exact(4).zip(bc.chunks_exact(4)) {
+        for k in 0..4 {
+            acc[k] += r4[k] * b4[k];
+        }
+    }
+    let tail: f64 = rr.iter().zip(br).map(|(fij, bj)| fij * bj).sum();
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
 fn diverged(r: f64, first: f64) -> bool {
@@ -234,6 +285,91 @@ pub fn gauss_seidel(
         }
         residual(f, e, rho, b)
     })
+}
+
+/// [`gauss_seidel`] for several channels (R, G, B) of one room at once: each sweep reads each
+/// row of F once for every channel still iterating, so the matrix — the cost, once it no longer
+/// fits in the caches — is read once per sweep instead of once per channel. Each channel
+/// stops at its own tolerance and gets exactly the values and iteration count that
+/// [`gauss_seidel`] alone gives it. Errors: those of [`gauss_seidel`] (the first to happen).
+///
+/// ```
+/// use luz::radiosity::{form_factor_matrix::FormFactors, solve::{gauss_seidel, gauss_seidel_channels, SolveOptions}};
+/// let f = FormFactors::from_rows(vec![vec![0.0, 0.5], vec![0.5, 0.0]])?;
+/// let o = SolveOptions::default();
+/// let (e, rho) = ([1.0, 0.0], [[0.5, 0.5], [0.2, 0.9]]);
+/// let both = gauss_seidel_channels(&f, &[&e, &e], &[&rho[0], &rho[1]], &o)?;
+/// assert_eq!(both[0], gauss_seidel(&f, &e, &rho[0], &o)?);
+/// assert_eq!(both[1], gauss_seidel(&f, &e, &rho[1], &o)?);
+/// # Ok::<(), luz::Error>(())
+/// ```
+pub fn gauss_seidel_channels(
+    f: &FormFactors,
+    e: &[&[f64]],
+    rho: &[&[f64]],
+    opts: &SolveOptions,
+) -> Result<Vec<Solution>> {
+    let k = e.len().min(rho.len());
+    check_options(opts)?;
+    for c in 0..k {
+        check_channel(f.len(), e[c], rho[c])?;
+    }
+    check_matrix(f)?;
+    let n = f.len();
+    let mut b: Vec<Vec<f64>> = e[..k].iter().map(|x| x.to_vec()).collect();
+    let mut residuals: Vec<Vec<f64>> = vec![Vec::new(); k];
+    let mut done: Vec<Option<Solution>> = vec![None; k];
+    for it in 1..=opts.max_iterations {
+        let active: Vec<usize> = (0..k).filter(|&c| done[c].is_none()).collect();
+        if active.is_empty() {
+            break;
+        }
+        for i in 0..n {
+            let row = f.row(i);
+            for &c in &active {
+                b[c][i] = e[c][i] + rho[c][i] * gather(row, &b[c]);
+            }
+        }
+        // The residuals of the active channels, in one parallel pass over the rows.
+        let r: Vec<f64> = (0..n)
+            .into_par_iter()
+            .map(|i| {
+                let row = f.row(i);
+                active
+                    .iter()
+                    .map(|&c| (e[c][i] + rho[c][i] * gather(row, &b[c]) - b[c][i]).abs())
+                    .collect::<Vec<f64>>()
+            })
+            .reduce(
+                || vec![0.0; active.len()],
+                |a, x| a.iter().zip(&x).map(|(p, q)| max_or_nan(*p, *q)).collect(),
+            );
+        for (slot, &c) in active.iter().enumerate() {
+            let r = r[slot];
+            residuals[c].push(r);
+            if diverged(r, residuals[c][0]) {
+                return Err(diverged_error(it, r));
+            }
+            if r < opts.tolerance {
+                done[c] = Some(Solution {
+                    radiosity: std::mem::take(&mut b[c]),
+                    iterations: it,
+                    residuals: std::mem::take(&mut residuals[c]),
+                    converged: true,
+                });
+            }
+        }
+    }
+    Ok((0..k)
+        .map(|c| {
+            done[c].take().unwrap_or_else(|| Solution {
+                radiosity: std::mem::take(&mut b[c]),
+                iterations: opts.max_iterations,
+                residuals: std::mem::take(&mut residuals[c]),
+                converged: false,
+            })
+        })
+        .collect())
 }
 
 /// The loop shared by the three solvers: from the initial B, apply `step` (which updates B and

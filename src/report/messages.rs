@@ -107,10 +107,6 @@ pub(crate) const PHRASES: &[(&str, &str)] = &[
     ),
     ("a sine in [0, 1]", "um seno em [0, 1]"),
     (
-        "a tolerance > 0 and at least one iteration",
-        "uma tolerância > 0 e ao menos uma iteração",
-    ),
-    (
         "a whole number of cells ≥ 0",
         "um número inteiro de células ≥ 0",
     ),
@@ -136,6 +132,7 @@ pub(crate) const PHRASES: &[(&str, &str)] = &[
         "no máximo 2²⁶ amostras ao todo (largura × altura × amostras²): reduza as amostras ou o tamanho da imagem",
     ),
     ("at least 1 point", "ao menos 1 ponto"),
+    ("at least one iteration", "ao menos uma iteração"),
     ("at least 1 sample", "ao menos 1 amostra"),
     ("at least 1 × 1 pixels", "ao menos 1 × 1 pixels"),
     ("at least 1", "ao menos 1"),
