@@ -522,3 +522,63 @@ fn output_paths_that_are_not_regular_files_are_refused() {
     assert_eq!(listing(), before);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// An exercise file's units are honoured: a copied 6.8 with D = 900 cm is solved as 9 m (the
+/// screen 6 m and 3 m from the sources, √100 : √25 = 2 : 1 of 9 m), not as 900 m; a distance in
+/// lux, an unknown unit, and a unit on a pure number are refused, naming the given, its unit
+/// and the units accepted, in both languages.
+#[test]
+fn a_files_units_are_converted_or_refused() {
+    let dir = std::env::temp_dir().join(format!("luz-units-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/exercises/6.8.json"))
+        .unwrap();
+    let with_d = |value: &str, unit: &str| {
+        let p = dir.join(format!("d-{unit}.json").replace('/', "_"));
+        let t = text.replace(
+            "\"value\": 6,\n      \"unit\": \"m\"",
+            &format!("\"value\": {value},\n      \"unit\": \"{unit}\""),
+        );
+        assert_ne!(t, text, "the file's layout changed");
+        std::fs::write(&p, t).unwrap();
+        p
+    };
+    let cm = with_d("900", "cm");
+    let out = stdout(&["solve", "--file", cm.to_str().unwrap()]);
+    assert!(out.contains("distance from source 1 = 6 m"), "{out}");
+    assert!(out.contains("distance from source 2 = 3 m"), "{out}");
+    let lux = with_d("6", "lux");
+    fails(
+        &["solve", "--file", lux.to_str().unwrap()],
+        "given \"D\": has unit \"lux\", not a unit of length: give it in m, cm, mm, km",
+    );
+    fails_pt(
+        &["solve", "--file", lux.to_str().unwrap()],
+        "que não é de comprimento",
+    );
+    let furlong = with_d("6", "furlong");
+    fails(
+        &["solve", "--file", furlong.to_str().unwrap()],
+        "has unit \"furlong\"",
+    );
+    // 6.10's normal N is a pure vector: a unit on it is refused.
+    let mut v: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/exercises/6.10.json"))
+            .unwrap(),
+    )
+    .unwrap();
+    let n = v["givens"]
+        .as_array_mut()
+        .unwrap()
+        .iter_mut()
+        .find(|g| g["name"] == "N")
+        .unwrap();
+    n["unit"] = "m".into();
+    let p = dir.join("n-in-m.json");
+    std::fs::write(&p, v.to_string()).unwrap();
+    fails(
+        &["solve", "--file", p.to_str().unwrap()],
+        "but it is a pure number: give no unit",
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

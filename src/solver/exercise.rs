@@ -134,6 +134,11 @@ fn dimension(unit: &str) -> Option<(Dimension, f64)> {
     })
 }
 
+/// Every unit [`dimension`] knows, for messages.
+const UNITS: [&str; 12] = [
+    "deg", "°", "rad", "m", "cm", "mm", "km", "cd", "lm", "lux", "m/s", "sr",
+];
+
 /// "exercise 6.1", where an error is.
 fn exercise_location(id: &str) -> Texts {
     Texts::by(|l| format!("{} {id}", l.pick("exercise", "exercício")))
@@ -218,6 +223,87 @@ impl Exercise {
             check_value(&self.id, g, s.kind)?;
         }
         Ok(())
+    }
+
+    /// The exercise with each given in the unit `reference` (the built-in exercise of the same
+    /// id) gives it in, converted where the file uses another unit of the same kind (`900 cm`
+    /// → `9 m`, `0.5 rad` → `28.6… deg`), so that the solver, which computes in the reference's
+    /// units, never reads a length in centimetres as metres. A given the reference lacks is left
+    /// for [`Exercise::check`] to refuse. Errors: a unit of another kind, an unknown unit, or a
+    /// unit on a dimensionless given, naming the given, its unit and the units accepted.
+    ///
+    /// ```
+    /// use luz::solver::{builtin, exercise::{Exercise, GivenValue}};
+    /// let chapter = builtin("6.8")?;
+    /// let mut copy = chapter.clone();
+    /// let d = copy.givens.iter_mut().find(|g| g.name == "D").unwrap();
+    /// (d.value, d.unit) = (GivenValue::Number(900.0), "cm".into());
+    /// let converted = copy.in_units_of(&chapter)?;
+    /// assert_eq!(converted.given("D").unwrap().value, GivenValue::Number(9.0));
+    /// assert_eq!(converted.given("D").unwrap().unit, "m");
+    /// copy.givens.iter_mut().find(|g| g.name == "D").unwrap().unit = "lux".into();
+    /// assert!(copy.in_units_of(&chapter).is_err()); // a distance in lux
+    /// # Ok::<(), luz::Error>(())
+    /// ```
+    pub fn in_units_of(&self, reference: &Exercise) -> Result<Exercise> {
+        let mut out = self.clone();
+        for g in &mut out.givens {
+            let Some(r) = reference.given(&g.name) else {
+                continue;
+            };
+            if g.unit == r.unit {
+                continue;
+            }
+            let (from, to) = (dimension(&g.unit), dimension(&r.unit));
+            match (from, to) {
+                (Some((df, ff)), Some((dt, ft))) if df == dt => {
+                    let k = ff / ft;
+                    match &mut g.value {
+                        GivenValue::Number(x) => *x *= k,
+                        GivenValue::Numbers(v) => v.iter_mut().for_each(|x| *x *= k),
+                        GivenValue::Text(_) => {}
+                    }
+                    g.unit = r.unit.clone();
+                }
+                _ => {
+                    let (unit, want) = (g.unit.clone(), r.unit.clone());
+                    let accepted: Vec<&str> = match to {
+                        Some((dt, _)) => UNITS
+                            .iter()
+                            .copied()
+                            .filter(|u| dimension(u).is_some_and(|(d, _)| d == dt))
+                            .collect(),
+                        None => Vec::new(),
+                    };
+                    return Err(Error::invalid(
+                        given_location(&self.id, &g.name),
+                        Texts::by(|l| match (to, l) {
+                            (Some((dt, _)), Lang::En) => format!(
+                                "has unit {unit:?}, not a unit of {}: give it in {}",
+                                dt.en,
+                                accepted.join(", ")
+                            ),
+                            (Some((dt, _)), Lang::Pt) => format!(
+                                "tem unidade {unit:?}, que não é de {}: dê-o em {}",
+                                dt.pt,
+                                accepted.join(", ")
+                            ),
+                            (None, Lang::En) if want.is_empty() => {
+                                format!("has unit {unit:?}, but it is a pure number: give no unit")
+                            }
+                            (None, Lang::Pt) if want.is_empty() => format!(
+                                "tem unidade {unit:?}, mas é um número puro: não dê unidade"
+                            ),
+                            (None, Lang::En) => format!("has unit {unit:?}: expected {want:?}"),
+                            (None, Lang::Pt) => {
+                                format!("tem unidade {unit:?}: esperado {want:?}")
+                            }
+                        }),
+                    ));
+                }
+            }
+        }
+        Ok(out)
     }
 
     /// The given called `name`, if any.

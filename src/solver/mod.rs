@@ -136,7 +136,9 @@ pub fn builtin(id: &str) -> Result<Exercise> {
 /// ```
 pub fn solve(exercise: &Exercise, lang: Lang) -> Result<Solution> {
     let e = entry(&exercise.id)?;
-    run(exercise, e.specs, e.solve, lang)
+    // The solver computes in the built-in exercise's units: convert a file's givens to them.
+    let exercise = exercise.in_units_of(&Exercise::from_json(e.file)?)?;
+    run(&exercise, e.specs, e.solve, lang)
 }
 
 /// Checks `exercise` against `specs`, runs `solve` on it and gathers the solution: the path
