@@ -163,14 +163,144 @@ fn markdown_math_survives_pandoc_and_commonmark() {
     }
 }
 
+/// Every HTML page of a built book, with its path.
+fn pages(dir: &Path) -> Vec<(PathBuf, String)> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+            } else if p.extension().is_some_and(|x| x == "html") {
+                let text = std::fs::read_to_string(&p).unwrap();
+                out.push((p, text));
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+/// `text` without the elements named `tag` (their content too).
+fn without(text: &str, tag: &str) -> String {
+    let (open, close) = (format!("<{tag}"), format!("</{tag}>"));
+    let mut out = String::new();
+    let mut rest = text;
+    while let Some(i) = rest.find(&open) {
+        out.push_str(&rest[..i]);
+        match rest[i..].find(&close) {
+            Some(j) => rest = &rest[i + j + close.len()..],
+            None => return out,
+        }
+    }
+    out + rest
+}
+
+/// The values of `attr="…"` in `text`.
+fn attributes<'a>(text: &'a str, attr: &str) -> Vec<&'a str> {
+    let key = format!(" {attr}=\"");
+    text.match_indices(&key)
+        .filter_map(|(i, _)| {
+            let v = &text[i + key.len()..];
+            v.find('"').map(|j| &v[..j])
+        })
+        .collect()
+}
+
+/// The book as a site that works offline: built by mdBook with mdbook-katex (both pinned in
+/// .ci/run), every page's math is rendered to KaTeX's HTML at build time — no raw TeX
+/// delimiter left outside code — no asset (stylesheet, script, image, font) is fetched from
+/// outside the book, every internal link and image resolves to a file of the book, and no page
+/// holds a control character. The exercise pages keep the solver's display math.
 #[test]
-#[ignore = "needs mdBook; run by .ci/run"]
-fn book_pages_keep_their_math_in_mdbook() {
+#[ignore = "needs mdBook and mdbook-katex; run by .ci/run"]
+fn the_book_builds_offline_with_its_math_rendered() {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let out = scratch("book");
     let dest = out.to_str().unwrap();
     run(&root, "mdbook", &["build", "book", "--dest-dir", dest]);
+    let all = pages(&out);
+    assert!(all.len() > 30, "{} pages", all.len());
+    let mut problems = Vec::new();
+    for (path, html) in &all {
+        let name = path.strip_prefix(&out).unwrap().display().to_string();
+        if let Some(c) = html
+            .chars()
+            .find(|c| c.is_control() && !matches!(c, '\n' | '\t' | '\r'))
+        {
+            problems.push(format!("{name}: control character {c:?}"));
+        }
+        // Raw TeX left: outside code, scripts and KaTeX's own annotations of its source.
+        let mut prose = without(html, "code");
+        for tag in ["pre", "script", "annotation", "style"] {
+            prose = without(&prose, tag);
+        }
+        for raw in ["$$", "\\(", "\\[", "\\frac", "\\theta", "\\vec"] {
+            if prose.contains(raw) {
+                problems.push(format!("{name}: raw TeX {raw:?} left"));
+            }
+        }
+        for tag in ["link", "script", "img", "source"] {
+            for element in html.split(&format!("<{tag} ")).skip(1) {
+                let element = &element[..element.find('>').unwrap_or(element.len())];
+                for url in attributes(&format!(" {element}"), "href")
+                    .into_iter()
+                    .chain(attributes(&format!(" {element}"), "src"))
+                {
+                    if url.starts_with("http:")
+                        || url.starts_with("https:")
+                        || url.starts_with("//")
+                    {
+                        problems.push(format!("{name}: <{tag}> from outside the book: {url}"));
+                    }
+                }
+            }
+        }
+        for url in attributes(html, "href")
+            .into_iter()
+            .chain(attributes(html, "src"))
+        {
+            let external = ["http:", "https:", "mailto:", "#", "javascript:", "//"]
+                .iter()
+                .any(|p| url.starts_with(p));
+            if external || url.is_empty() {
+                continue;
+            }
+            let file = url.split(['#', '?']).next().unwrap();
+            if file.is_empty() {
+                continue;
+            }
+            let target = path.parent().unwrap().join(file);
+            if !target.exists() {
+                problems.push(format!("{name}: broken link or image {url}"));
+            }
+        }
+    }
+    // The stylesheets too: KaTeX's fonts are the book's own files.
+    let css = std::fs::read_to_string(out.join("katex/katex.min.css")).unwrap();
+    for part in css.split("url(").skip(1) {
+        let url = part[..part.find(')').unwrap()].trim_matches(['"', '\'']);
+        if url.starts_with("http") || !out.join("katex").join(url).exists() {
+            problems.push(format!("katex.min.css: font {url} not in the book"));
+        }
+    }
+    assert!(
+        problems.is_empty(),
+        "{} problems:\n{}",
+        problems.len(),
+        problems.join("\n")
+    );
+    // Math is there, rendered: the chapters' inline math and the exercises' display math.
+    let page = |p: &str| &all.iter().find(|(q, _)| q.ends_with(p)).unwrap().1;
+    assert!(page("radiosity.html").matches("class=\"katex\"").count() >= 14);
+    assert!(page("errata.html").matches("class=\"katex\"").count() >= 70);
     for id in ["6.5", "6.11", "6.20", "6.22"] {
+        let html = page(&format!("exercises/{id}.html"));
+        assert!(
+            html.contains("class=\"katex-display\""),
+            "{id}: no display math"
+        );
         let md = render(
             &[solve(&luz::solver::builtin(id).unwrap(), Lang::En).unwrap()],
             Format::Markdown,
@@ -178,15 +308,12 @@ fn book_pages_keep_their_math_in_mdbook() {
             false,
         )
         .unwrap();
-        let html = html_unescape(
-            &std::fs::read_to_string(out.join(format!("exercises/{id}.html"))).unwrap(),
+        // Each display formula of the solver is a rendered block of the page.
+        assert_eq!(
+            html.matches("class=\"katex-display\"").count(),
+            display_math(&md).len(),
+            "{id}: display formulas rendered"
         );
-        for w in display_math(&md) {
-            assert!(
-                html.contains(&format!("$$ {w} $$")),
-                "{id}: mdBook changed {w:?}"
-            );
-        }
         if md.contains("--set") {
             assert!(
                 html.contains("<code>--set"),
