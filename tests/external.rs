@@ -322,3 +322,86 @@ fn the_book_builds_offline_with_its_math_rendered() {
         }
     }
 }
+
+/// The built book in a real browser (Debian's headless Chromium, pinned in .ci/run), with no
+/// network: on the errata, radiosity, tracer and an exercise page every KaTeX box has a size
+/// and KaTeX's own fonts are loaded, every image loads, and the search box finds "fresnel".
+/// Screenshots of those pages are left in `target/book-screenshots/` to look at.
+#[test]
+#[ignore = "needs mdBook, mdbook-katex and Chromium; run by .ci/run"]
+fn the_book_works_in_a_browser() {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let out = scratch("book-browser");
+    run(
+        &root,
+        "mdbook",
+        &["build", "book", "--dest-dir", out.to_str().unwrap()],
+    );
+    let harness = root.join("tests/browser/check.html");
+    let url = format!("file://{}?file://{}/", harness.display(), out.display());
+    let chromium = |args: &[&str]| {
+        let mut all = vec![
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--disable-background-networking",
+        ];
+        all.extend_from_slice(args);
+        run(&root, "chromium", &all)
+    };
+    let dom = chromium(&[
+        "--allow-file-access-from-files",
+        "--virtual-time-budget=20000",
+        "--dump-dom",
+        &url,
+    ]);
+    let report = dom
+        .split("<pre id=\"out\">")
+        .nth(1)
+        .and_then(|r| r.split("</pre>").next())
+        .unwrap_or_else(|| panic!("no report in the page: {dom}"));
+    assert!(
+        report.ends_with("done"),
+        "the check did not finish: {report}"
+    );
+    let field = |line: &str, key: &str| -> usize {
+        line.split_whitespace()
+            .find_map(|w| w.strip_prefix(&format!("{key}=")))
+            .and_then(|v| v.parse().ok())
+            .unwrap_or_else(|| panic!("no {key} in {line:?}"))
+    };
+    let lines: Vec<&str> = report.lines().collect();
+    assert_eq!(lines.len(), 6, "{report}");
+    for line in &lines[..4] {
+        assert!(field(line, "katex") > 0, "{line}");
+        assert_eq!(field(line, "empty"), 0, "KaTeX boxes with no size: {line}");
+        assert!(
+            field(line, "katexfonts") > 0,
+            "KaTeX's fonts not loaded: {line}"
+        );
+        assert_eq!(field(line, "broken"), 0, "images that did not load: {line}");
+    }
+    assert!(
+        field(lines[1], "images") > 0 && field(lines[3], "images") > 0,
+        "{report}"
+    );
+    assert!(
+        field(lines[4], "results") > 0,
+        "the search found nothing: {report}"
+    );
+    let shots = root.join("target/book-screenshots");
+    std::fs::create_dir_all(&shots).unwrap();
+    for page in ["errata", "radiosity", "trace", "exercises/6.11"] {
+        let png = shots.join(format!("{}.png", page.replace('/', "-")));
+        chromium(&[
+            "--window-size=1200,1600",
+            &format!("--screenshot={}", png.display()),
+            &format!("file://{}/{page}.html", out.display()),
+        ]);
+        assert!(
+            std::fs::metadata(&png).unwrap().len() > 10_000,
+            "{}",
+            png.display()
+        );
+    }
+}
