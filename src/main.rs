@@ -131,9 +131,13 @@ enum Command {
         /// Samples per pixel side (S × S stratified samples per pixel).
         #[arg(long, default_value_t = 1)]
         samples: usize,
-        /// Threads (default: one per core).
+        /// Threads (default: one per core; at most 8 per core).
         #[arg(long)]
         threads: Option<usize>,
+        /// Refuse a render that could cast more rays than this at worst (pixels × samples² ×
+        /// (1 + light samples) × its ray tree, 2 rays per level with glass).
+        #[arg(long = "max-rays", default_value_t = 1e12)]
+        max_rays: f64,
         /// No progress bar.
         #[arg(long)]
         quiet: bool,
@@ -342,6 +346,7 @@ fn main() -> ExitCode {
             depth,
             samples,
             threads,
+            max_rays,
             quiet,
             stats,
             explain,
@@ -354,6 +359,7 @@ fn main() -> ExitCode {
             depth,
             samples,
             threads,
+            max_rays,
             quiet,
             stats,
             explain,

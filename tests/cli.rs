@@ -582,3 +582,86 @@ fn a_files_units_are_converted_or_refused() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// Work is bounded before it starts: an endless input (/dev/zero) is refused after 16 MiB, a
+/// render whose ray tree could explode (glass at depth 64, 8192² at 64² samples) is refused
+/// with its bound and the flag that raises the limit, and threads are at most 8 per core.
+#[test]
+fn unbounded_work_is_refused_before_it_starts() {
+    let scene = format!(
+        "{}/exercises/scenes/four-spheres.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let glass = format!(
+        "{}/exercises/scenes/glass-cube.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let out = std::env::temp_dir().join(format!("luz-bound-{}.png", std::process::id()));
+    let o = out.to_str().unwrap();
+    if std::path::Path::new("/dev/zero").exists() {
+        fails(
+            &["trace", "/dev/zero", "-o", o],
+            "scene file /dev/zero: larger than 16 MiB",
+        );
+        fails(
+            &["radiosity", "/dev/zero"],
+            "room file /dev/zero: larger than 16 MiB",
+        );
+        fails(&["solve", "--file", "/dev/zero"], "larger than 16 MiB");
+    }
+    fails(
+        &["trace", &glass, "--depth", "64", "-o", o],
+        "over the limit of 10¹²",
+    );
+    fails(
+        &[
+            "trace",
+            &scene,
+            "--width",
+            "8192",
+            "--height",
+            "8192",
+            "--samples",
+            "64",
+            "-o",
+            o,
+        ],
+        "raise the limit with --max-rays",
+    );
+    fails_pt(
+        &["trace", &glass, "--depth", "64", "-o", o],
+        "aumente o limite com --max-rays",
+    );
+    fails(
+        &["trace", &scene, "--threads", "1000000", "-o", o],
+        "--threads 1000000: expected 1 to",
+    );
+    fails(
+        &["trace", &scene, "--max-rays", "0", "-o", o],
+        "--max-rays 0",
+    );
+    // The bound, lowered on purpose, refuses a small render; raised, lets it run.
+    fails(
+        &[
+            "trace",
+            &scene,
+            "--width",
+            "16",
+            "--height",
+            "12",
+            "--max-rays",
+            "1000",
+            "-o",
+            o,
+        ],
+        "over the limit of 1000",
+    );
+    luz()
+        .args([
+            "trace", &scene, "--width", "16", "--height", "12", "--quiet", "-o", o,
+        ])
+        .assert()
+        .success();
+    assert!(out.exists());
+    std::fs::remove_file(&out).unwrap();
+}

@@ -65,6 +65,38 @@ impl Failure {
     }
 }
 
+/// The largest scene, room or exercise file luz reads (JSON): 16 MiB, far above any real one.
+pub const MAX_JSON_BYTES: u64 = 16 << 20;
+/// The largest mesh (OBJ) file luz reads: 256 MiB (some millions of triangles).
+pub const MAX_MESH_BYTES: u64 = 256 << 20;
+
+/// Reads a text input of at most `limit` bytes: a larger one — or an endless one such as
+/// /dev/zero — is refused after `limit` + 1 bytes, never read whole. Errors name the file and
+/// the limit; a file that is not UTF-8 is refused too.
+pub fn read_input(what: (&str, &str), path: &Path, limit: u64) -> Result<String, Failure> {
+    use std::io::Read;
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .and_then(|f| f.take(limit + 1).read_to_end(&mut bytes))
+        .map_err(|e| Failure::unreadable(what, path, &e))?;
+    let (en, pt) = (what.0.to_string(), what.1.to_string());
+    let shown = path.display().to_string();
+    if bytes.len() as u64 > limit {
+        let mib = limit >> 20;
+        return Err(Failure::by(move |l| match l {
+            Lang::En => format!("{en} {shown}: larger than {mib} MiB, the limit for it"),
+            Lang::Pt => format!("{pt} {shown}: maior que {mib} MiB, o limite para ele"),
+        }));
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        let at = e.utf8_error().valid_up_to();
+        Failure::by(move |l| match l {
+            Lang::En => format!("{en} {shown}: not UTF-8 text (byte {at})"),
+            Lang::Pt => format!("{pt} {shown}: não é texto UTF-8 (byte {at})"),
+        })
+    })
+}
+
 impl From<luz::Error> for Failure {
     fn from(e: luz::Error) -> Self {
         Failure::by(|l| e.message(l))

@@ -72,8 +72,11 @@ struct Out<'a> {
 
 /// Reads the room file; every failure names the file.
 pub fn load(path: &std::path::Path, subdivision: Option<usize>) -> Result<Room, Failure> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Failure::unreadable(("room file", "o arquivo da sala"), path, &e))?;
+    let text = super::read_input(
+        ("room file", "o arquivo da sala"),
+        path,
+        super::MAX_JSON_BYTES,
+    )?;
     let mut spec = RoomSpec::from_json(&text).map_err(|e| Failure::in_file(path, e))?;
     if let Some(s) = subdivision {
         spec.subdivision = s;

@@ -47,9 +47,11 @@ pub fn solve_cmd(
                 "--file resolve o exercício do arquivo; não dê ids nem --all com ele",
             ));
         }
-        let text = std::fs::read_to_string(path).map_err(|e| {
-            Failure::unreadable(("exercise file", "o arquivo de exercício"), path, &e)
-        })?;
+        let text = super::read_input(
+            ("exercise file", "o arquivo de exercício"),
+            path,
+            super::MAX_JSON_BYTES,
+        )?;
         exercises.push(Exercise::from_json(&text).map_err(|e| Failure::in_file(path, e))?);
     } else if all {
         if !ids_given.is_empty() {

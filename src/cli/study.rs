@@ -78,8 +78,11 @@ pub fn radiosity(
     format: Format,
 ) -> Result<String, Failure> {
     use luz::radiosity::{FormFactorMethod, RoomSpec};
-    let text = std::fs::read_to_string(room)
-        .map_err(|e| Failure::unreadable(("room file", "o arquivo da sala"), room, &e))?;
+    let text = super::read_input(
+        ("room file", "o arquivo da sala"),
+        room,
+        super::MAX_JSON_BYTES,
+    )?;
     let spec = RoomSpec::from_json(&text).map_err(|e| Failure::in_file(room, e))?;
     let methods: Vec<FormFactorMethod> = resolutions
         .iter()
@@ -248,8 +251,11 @@ pub fn advise(
             )
         }));
     }
-    let text = std::fs::read_to_string(scene)
-        .map_err(|e| Failure::unreadable(("scene file", "o arquivo da cena"), scene, &e))?;
+    let text = super::read_input(
+        ("scene file", "o arquivo da cena"),
+        scene,
+        super::MAX_JSON_BYTES,
+    )?;
     let spec =
         luz::trace::scene::SceneSpec::from_json(&text).map_err(|e| Failure::in_file(scene, e))?;
     let meshes = super::trace::read_meshes(&spec, scene)?;

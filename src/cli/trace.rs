@@ -18,6 +18,8 @@ pub struct Args {
     pub depth: Option<usize>,
     pub samples: usize,
     pub threads: Option<usize>,
+    /// The most rays a render may cast at worst ([`luz::trace::scene::Scene::worst_case_rays`]).
+    pub max_rays: f64,
     pub quiet: bool,
     pub stats: bool,
     pub explain: Option<String>,
@@ -53,8 +55,11 @@ pub fn read_meshes(
     let mut meshes = std::collections::BTreeMap::new();
     for name in spec.mesh_files() {
         let path = dir.join(name);
-        let text = std::fs::read_to_string(&path)
-            .map_err(|e| Failure::unreadable(("mesh file", "o arquivo da malha"), &path, &e))?;
+        let text = super::read_input(
+            ("mesh file", "o arquivo da malha"),
+            &path,
+            super::MAX_MESH_BYTES,
+        )?;
         meshes.insert(name.to_string(), text);
     }
     Ok(meshes)
@@ -82,11 +87,30 @@ pub fn run(a: &Args) -> Result<String, Failure> {
             )
         }));
     }
-    if a.threads == Some(0) {
-        return Err(Failure::new(
-            "--threads 0: expected at least 1",
-            "--threads 0: esperado ao menos 1",
-        ));
+    if !(a.max_rays.is_finite() && a.max_rays > 0.0) {
+        let m = a.max_rays;
+        return Err(Failure::by(|l| {
+            format!(
+                "--max-rays {}: {}",
+                l.num(m),
+                l.pick(
+                    "expected a finite number > 0",
+                    "esperado um número finito > 0"
+                )
+            )
+        }));
+    }
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    if let Some(t) = a.threads.filter(|t| *t == 0 || *t > 8 * cores) {
+        let most = 8 * cores;
+        return Err(Failure::by(|l| match l {
+            Lang::En => format!(
+                "--threads {t}: expected 1 to {most} (8 per core; this machine has {cores})"
+            ),
+            Lang::Pt => format!(
+                "--threads {t}: esperado de 1 a {most} (8 por núcleo; esta máquina tem {cores})"
+            ),
+        }));
     }
     if a.explain.is_some() && a.output.is_some() {
         return Err(Failure::new(
@@ -100,8 +124,11 @@ pub fn run(a: &Args) -> Result<String, Failure> {
         .as_deref()
         .map(|p| OutputFile::check("-o", p))
         .transpose()?;
-    let text = std::fs::read_to_string(&a.scene)
-        .map_err(|e| Failure::unreadable(("scene file", "o arquivo da cena"), &a.scene, &e))?;
+    let text = super::read_input(
+        ("scene file", "o arquivo da cena"),
+        &a.scene,
+        super::MAX_JSON_BYTES,
+    )?;
     let named = |e: luz::Error| Failure::in_file(&a.scene, e);
     let mut spec = SceneSpec::from_json(&text).map_err(named)?;
     if let Some(w) = a.width {
@@ -128,6 +155,25 @@ pub fn run(a: &Args) -> Result<String, Failure> {
         samples: a.samples,
         max_depth: a.depth,
     };
+    let bound = scene.worst_case_rays(&opts);
+    if bound > a.max_rays {
+        let max = a.max_rays;
+        return Err(Failure::by(|l| {
+            let (bound, max) = (l.num(bound), l.num(max));
+            match l {
+                Lang::En => format!(
+                    "this render could cast up to {bound} rays (pixels × samples² × (1 + lights) × \
+                     its ray tree), over the limit of {max}: lower --samples, --depth or the size, \
+                     or raise the limit with --max-rays"
+                ),
+                Lang::Pt => format!(
+                    "esta imagem pode lançar até {bound} raios (pixels × amostras² × (1 + luzes) × \
+                     sua árvore de raios), acima do limite de {max}: reduza --samples, --depth ou o \
+                     tamanho, ou aumente o limite com --max-rays"
+                ),
+            }
+        }));
+    }
     let show = !a.quiet && std::io::stderr().is_terminal();
     let bar = if show {
         indicatif::ProgressBar::new(scene.camera.height as u64)

@@ -463,6 +463,51 @@ impl Scene {
         scale(sum, 1.0 / (s * s) as f64)
     }
 
+    /// The most rays a render can cast, before it starts: pixels × S² samples × (1 + the light
+    /// samples, for shadow rays) × (1 + b + b² + … + b^depth), where b is 2 if some material is
+    /// transparent (a reflected and a refracted ray per hit), 1 if some material only mirrors,
+    /// 0 otherwise. A bound, not a forecast: most rays leave the scene sooner (the shipped
+    /// four-spheres scene casts 2.4 million of its bound's 97 million). Saturates at +∞.
+    ///
+    /// ```
+    /// use luz::trace::{scene::SceneSpec, RenderOptions};
+    /// let spec = SceneSpec::from_json(r#"{ "camera": { "position": [0,0,5], "look_at": [0,0,0],
+    ///   "up": [0,1,0], "vfov": 45, "width": 10, "height": 10 }, "max_depth": 3,
+    ///   "materials": { "glass": { "color": 1.0, "kd": 0.0, "transparency": 0.9, "ior": 1.5 } },
+    ///   "lights": [ { "type": "distant", "direction": [0,0,-1], "intensity": 1 } ],
+    ///   "objects": [ { "type": "sphere", "center": [0,0,0], "radius": 1, "material": "glass" } ] }"#)?;
+    /// let scene = spec.build()?;
+    /// // 100 pixels × 1 sample × (1 + 1 light) × (1 + 2 + 4 + 8)
+    /// assert_eq!(scene.worst_case_rays(&RenderOptions::default()), 3000.0);
+    /// # Ok::<(), luz::Error>(())
+    /// ```
+    #[must_use]
+    pub fn worst_case_rays(&self, opts: &RenderOptions) -> f64 {
+        let depth = opts.max_depth.unwrap_or(self.max_depth);
+        let b: f64 = if self.materials.iter().any(|m| m.transparency > 0.0) {
+            2.0
+        } else if self.materials.iter().any(|m| m.mirror > 0.0) {
+            1.0
+        } else {
+            0.0
+        };
+        let tree: f64 = (0..=depth).map(|k| b.powi(k as i32)).sum();
+        let light_samples: usize = self
+            .lights
+            .iter()
+            .map(|l| match l {
+                TraceLight::Single(..) => 1,
+                TraceLight::Area(points, _) => points.len(),
+            })
+            .sum();
+        let s = opts.samples.max(1) as f64;
+        (self.camera.width * self.camera.height) as f64
+            * s
+            * s
+            * (1.0 + light_samples as f64)
+            * tree
+    }
+
     /// Renders the scene: rows in parallel on the current rayon pool, `row_done` called after
     /// each row (for a progress bar). Returns the linear image and the rays cast. The image is
     /// the same whatever the number of threads. Errors: an image size the camera refuses.
