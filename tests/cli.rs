@@ -665,3 +665,25 @@ fn unbounded_work_is_refused_before_it_starts() {
     assert!(out.exists());
     std::fs::remove_file(&out).unwrap();
 }
+
+/// A refused given is named as the user set it: `--set near=0` blames near (it blamed far),
+/// and an angle given in degrees is shown in degrees beside the radians the check uses.
+#[test]
+fn a_refused_given_is_named_as_the_user_set_it() {
+    fails(
+        &["solve", "6.22", "--set", "near=0"],
+        "near = 0 is out of range",
+    );
+    fails(
+        &["solve", "6.22", "--set", "far=0.5"],
+        "far = 0.5 is out of range",
+    );
+    fails(
+        &["solve", "6.5", "--set", "theta=100deg"],
+        "theta: 100° (1.74533 rad) is out of range",
+    );
+    fails_pt(
+        &["solve", "6.5", "--set", "theta=100deg"],
+        "theta: 100° (1,74533 rad) está fora do domínio",
+    );
+}

@@ -145,7 +145,15 @@ pub(crate) fn ex_6_22(i: &Inputs, w: &mut Work) -> Result<()> {
         mh,
     )?;
     let (near, far) = (i.num("near"), i.num("far"));
-    if !(near > 0.0 && far > near && far.is_finite()) {
+    // The one the user got wrong is named: near when it is not positive, far otherwise.
+    if !(near > 0.0 && near.is_finite()) {
+        return Err(Error::Domain {
+            name: "near",
+            value: near,
+            expected: "0 < near < far",
+        });
+    }
+    if !(far > near && far.is_finite()) {
         return Err(Error::Domain {
             name: "far",
             value: far,

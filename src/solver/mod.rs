@@ -147,7 +147,7 @@ fn run(exercise: &Exercise, specs: &[Spec], solve: SolveFn, lang: Lang) -> Resul
     exercise.check(specs)?;
     let inputs = Inputs::new(exercise);
     let mut w = Work::new(lang);
-    solve(&inputs, &mut w)?;
+    solve(&inputs, &mut w).map_err(|e| in_the_givens_unit(e, exercise))?;
     let mut s = w.finish(
         &exercise.id,
         exercise.title.get(lang).to_string(),
@@ -155,6 +155,33 @@ fn run(exercise: &Exercise, specs: &[Spec], solve: SolveFn, lang: Lang) -> Resul
     );
     s.givens = givens(exercise, lang);
     Ok(s)
+}
+
+/// A refused angle as the user gave it: the library checks angles in radians, but a given in
+/// degrees is named with its degrees (`theta = 100° (1.74533 rad) is out of range…`).
+fn in_the_givens_unit(e: crate::Error, exercise: &Exercise) -> crate::Error {
+    match e {
+        crate::Error::Domain {
+            name,
+            value,
+            expected,
+        } if exercise.given(name).is_some_and(|g| g.unit == "deg") => crate::Error::Invalid {
+            location: crate::report::Texts::same(name),
+            problem: crate::report::Texts::by(|l| {
+                format!(
+                    "{}° ({} rad) {} {}",
+                    l.num(value.to_degrees()),
+                    l.num(value),
+                    l.pick(
+                        "is out of range: expected",
+                        "está fora do domínio: esperado"
+                    ),
+                    crate::report::messages::phrase(expected, l)
+                )
+            }),
+        },
+        other => other,
+    }
 }
 
 /// The givens with their meanings, one per line of the solution.
