@@ -489,3 +489,49 @@ fn the_tone_map_table_is_the_formula_at_every_threshold() {
         }
     }
 }
+
+/// The book's gallery cannot drift from the code: every eighth row (and the last) of each
+/// committed image (`book/src/images/NAME.png`, 512 × 384, 2 × 2 samples, as the tracer
+/// chapter says) is traced again and must be the same bytes. Regenerate an image with
+/// `luz trace exercises/scenes/NAME.json --width 512 --height 384 --samples 2 -o book/src/images/NAME.png`.
+#[test]
+fn the_gallery_images_are_what_the_code_renders() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    for name in [
+        "four-spheres",
+        "glass-cube",
+        "mesh",
+        "quadrics",
+        "room-spot-area",
+    ] {
+        let path = format!("{root}/exercises/scenes/{name}.json");
+        let mut spec = SceneSpec::from_json(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        (spec.camera.width, spec.camera.height) = (512, 384);
+        let dir = std::path::Path::new(&path).parent().unwrap();
+        let meshes = spec
+            .mesh_files()
+            .into_iter()
+            .map(|f| (f.to_string(), std::fs::read_to_string(dir.join(f)).unwrap()))
+            .collect();
+        let scene = spec.build_with_meshes(&meshes).unwrap();
+        let png = std::fs::File::open(format!("{root}/book/src/images/{name}.png")).unwrap();
+        let mut reader = png::Decoder::new(png).read_info().unwrap();
+        let mut committed = vec![0; reader.output_buffer_size()];
+        let info = reader.next_frame(&mut committed).unwrap();
+        assert_eq!((info.width, info.height), (512, 384), "{name}");
+        assert_eq!(info.color_type, png::ColorType::Rgb, "{name}");
+        let rows: Vec<usize> = (0..384).step_by(8).chain([383]).collect();
+        let opts = RenderOptions {
+            samples: 2,
+            max_depth: None,
+        };
+        let traced = scene.render_rows_rgb8(&rows, &opts, 1.0).unwrap();
+        for (y, row) in rows.iter().zip(&traced) {
+            let want = &committed[y * 512 * 3..(y + 1) * 512 * 3];
+            assert!(
+                row == want,
+                "{name}: row {y} differs from the committed image; regenerate it"
+            );
+        }
+    }
+}

@@ -105,6 +105,7 @@ pub(crate) const PHRASES: &[(&str, &str)] = &[
         "a half-width large enough that cos β < 1 in f64 (β > 1e-8 rad)",
         "uma semiabertura grande o bastante para que cos β < 1 em f64 (β > 10⁻⁸ rad)",
     ),
+    ("a row of the image", "uma linha da imagem"),
     ("a sine in [0, 1]", "um seno em [0, 1]"),
     (
         "a whole number of cells ≥ 0",

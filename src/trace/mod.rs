@@ -572,6 +572,55 @@ impl Scene {
         Ok((rows.concat(), total))
     }
 
+    /// Rows `ys` of [`Scene::render_rgb8`]'s image, traced alone (in parallel): the same bytes
+    /// as those rows of the whole frame, since every pixel is traced on its own. For checking a
+    /// large image against the code without tracing all of it. Errors: an image size the
+    /// camera refuses, a row outside the image.
+    ///
+    /// ```
+    /// use luz::trace::{scene::SceneSpec, RenderOptions};
+    /// let spec = SceneSpec::from_json(r#"{ "camera": { "position": [0,0,5], "look_at": [0,0,0],
+    ///   "up": [0,1,0], "vfov": 45, "width": 8, "height": 8 }, "background": 0.25,
+    ///   "materials": { "m": { "color": 1.0, "kd": 1.0 } },
+    ///   "lights": [ { "type": "distant", "direction": [0,0,-1], "intensity": 1 } ],
+    ///   "objects": [ { "type": "sphere", "center": [0,0,0], "radius": 1, "material": "m" } ] }"#)?;
+    /// let scene = spec.build()?;
+    /// let (all, _) = scene.render_rgb8(&RenderOptions::default(), &|_| {}, 1.0)?;
+    /// let rows = scene.render_rows_rgb8(&[2, 5], &RenderOptions::default(), 1.0)?;
+    /// assert_eq!(rows[1], all[5 * 8 * 3..6 * 8 * 3]);
+    /// assert!(scene.render_rows_rgb8(&[8], &RenderOptions::default(), 1.0).is_err());
+    /// # Ok::<(), luz::Error>(())
+    /// ```
+    pub fn render_rows_rgb8(
+        &self,
+        ys: &[usize],
+        opts: &RenderOptions,
+        exposure: f64,
+    ) -> Result<Vec<Vec<u8>>> {
+        Image::new(self.camera.width, self.camera.height)?; // the size check
+        if let Some(&y) = ys.iter().find(|&&y| y >= self.camera.height) {
+            return Err(crate::error::Error::Domain {
+                name: "row",
+                value: y as f64,
+                expected: "a row of the image",
+            });
+        }
+        let map = crate::image::ToneMap::new(exposure);
+        let max_depth = opts.max_depth.unwrap_or(self.max_depth);
+        let rays = self.camera.rays();
+        let w = self.camera.width;
+        Ok(ys
+            .par_iter()
+            .map(|&y| {
+                let mut counts = RayCounts::default();
+                let row: Vec<[f64; 3]> = (0..w)
+                    .map(|x| self.pixel(&rays, x, y, opts, max_depth, &mut counts))
+                    .collect();
+                map.apply_pixels(&row)
+            })
+            .collect())
+    }
+
     /// Traces every row in parallel and turns each into `keep(row)` as soon as it is done.
     fn rows<T: Send>(
         &self,
