@@ -159,7 +159,10 @@ fn check_finite(s: &Solution) -> crate::Result<()> {
         ))
     };
     for (i, st) in s.steps.iter().enumerate() {
-        if !st.value.is_finite() {
+        // The value, and the numbers written into the substituted line (∞ or NaN there means
+        // one of them overflowed).
+        let written = |t: &str| t.contains('∞') || t.contains("NaN");
+        if !st.value.is_finite() || written(&st.substituted) {
             return bad(Texts::by(|l| {
                 format!(
                     "{}, {} {} ({})",

@@ -74,7 +74,21 @@ pub(crate) fn snell(
                 &format!("{} sin {i} / {} > 1", from.name, to.name),
                 &format!(r"\frac{{{}\sin {i_tex}}}{{{}}} > 1", from.tex, to.tex),
             )
-            .with(format!("{ratio} = {}", w.num(from.n * theta.sin() / to.n)))
+            .with({
+                let q = from.n * theta.sin() / to.n;
+                if q.is_finite() {
+                    format!("{ratio} = {}", w.num(q))
+                } else {
+                    // The ratio overflows: compare without dividing.
+                    format!(
+                        "{} · sin {}° = {} > {}",
+                        w.num(from.n),
+                        w.num(theta.to_degrees()),
+                        w.num(from.n * theta.sin()),
+                        w.num(to.n)
+                    )
+                }
+            })
             .value(Value::Text(tir.to_string()), ""),
     };
     w.push(step);
