@@ -484,3 +484,57 @@ fn calculator_formulas() {
             .contains("NAME=VALUE")
     );
 }
+
+/// Statements are templates: for every exercise, changing any numeric given (doubled, or a
+/// vector's components plus one) changes the statement in both languages — the new value in
+/// its place, or in a closing "in this variant" sentence — and marks the given as changed with
+/// the chapter's value; the chapter's own statement has no placeholder left.
+#[test]
+fn a_changed_given_changes_the_statement() {
+    use luz::solver::exercise::GivenValue;
+    let mut changed = 0;
+    for id in ids() {
+        let chapter = builtin(id).unwrap();
+        for lang in [Lang::En, Lang::Pt] {
+            let original = solve(&chapter, lang).unwrap().statement;
+            assert!(
+                !original.contains('{') && !original.contains('|'),
+                "{id}: {original}"
+            );
+            for g in &chapter.givens {
+                let value = match &g.value {
+                    GivenValue::Number(x) => format!("{}", if *x == 0.0 { 0.25 } else { x * 2.0 }),
+                    GivenValue::Numbers(v) => v
+                        .iter()
+                        .map(|x| format!("{}", x + 1.0))
+                        .collect::<Vec<_>>()
+                        .join(","),
+                    GivenValue::Text(_) => continue,
+                };
+                let mut e = chapter.clone();
+                let value = if g.unit == "deg" {
+                    format!("{value}deg")
+                } else {
+                    value
+                };
+                if e.set(&g.name, &value).is_err() {
+                    continue;
+                }
+                let Ok(s) = solve(&e, lang) else { continue }; // outside the exercise's domain
+                assert_ne!(
+                    s.statement, original,
+                    "{id} {}={value}: the statement did not change",
+                    g.name
+                );
+                let line = s.givens.iter().find(|l| l.name == g.name).unwrap();
+                assert!(
+                    line.chapter.is_some(),
+                    "{id} {}: not marked as changed",
+                    g.name
+                );
+                changed += 1;
+            }
+        }
+    }
+    assert!(changed > 100, "{changed} variants");
+}

@@ -193,11 +193,18 @@ fn heading(s: &Solution, lang: Lang) -> String {
 /// The given's line, without markup: `I = 100 cd (assumed) — what it is`.
 fn given_text(g: &super::GivenLine, lang: Lang) -> String {
     let v = with_unit(g.value.inline(lang), &g.value, &g.unit);
-    let mark = if g.assumed {
+    let mut mark = if g.assumed {
         format!(" ({})", words(lang).assumed)
     } else {
         String::new()
     };
+    if let Some(c) = &g.chapter {
+        let was = with_unit(c.inline(lang), c, &g.unit);
+        mark += &format!(
+            " ({} {was})",
+            lang.pick("changed; the chapter gives", "alterado; o capítulo dá")
+        );
+    }
     format!("{} = {v}{mark} — {}", g.name, g.meaning)
 }
 

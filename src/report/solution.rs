@@ -112,6 +112,10 @@ pub struct GivenLine {
     pub meaning: String,
     /// Whether the statement leaves it out and the solver assumes it.
     pub assumed: bool,
+    /// The chapter's value, when this one was changed from it (`--set`, a copied file); absent
+    /// from the JSON otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub chapter: Option<Value>,
 }
 
 /// A whole solution.

@@ -137,8 +137,97 @@ pub fn builtin(id: &str) -> Result<Exercise> {
 pub fn solve(exercise: &Exercise, lang: Lang) -> Result<Solution> {
     let e = entry(&exercise.id)?;
     // The solver computes in the built-in exercise's units: convert a file's givens to them.
-    let exercise = exercise.in_units_of(&Exercise::from_json(e.file)?)?;
-    run(&exercise, e.specs, e.solve, lang)
+    let chapter = Exercise::from_json(e.file)?;
+    let exercise = exercise.in_units_of(&chapter)?;
+    let mut s = run(&exercise, e.specs, e.solve, lang)?;
+    // The statement from its template, and the givens changed from the chapter's marked.
+    s.statement = statement(&exercise, &chapter, lang);
+    for (line, g) in s.givens.iter_mut().zip(&exercise.givens) {
+        if let Some(c) = chapter.given(&g.name).filter(|c| c.value != g.value) {
+            line.chapter = Some(given_value(&c.value));
+        }
+    }
+    Ok(s)
+}
+
+/// The statement with its placeholders filled: `{NAME|text}` is the chapter's `text` while the
+/// given NAME keeps the chapter's value, and the given's value (in the statement's units)
+/// once it is changed, so that a variant's statement says what its solution solves. A changed
+/// given the statement does not mention is added in a closing sentence.
+///
+/// ```
+/// use luz::report::Lang;
+/// use luz::solver::{builtin, solve};
+/// let mut e = builtin("6.8")?;
+/// assert!(solve(&e, Lang::En)?.statement.contains("are 6 m apart"));
+/// e.set("D", "10")?;
+/// let s = solve(&e, Lang::En)?;
+/// assert!(s.statement.contains("are 10 m apart"), "{}", s.statement);
+/// # Ok::<(), luz::Error>(())
+/// ```
+fn statement(exercise: &Exercise, chapter: &Exercise, lang: Lang) -> String {
+    let template = exercise.statement.get(lang);
+    let mut out = String::new();
+    let mut mentioned = Vec::new();
+    let mut rest = template;
+    while let Some(i) = rest.find('{') {
+        let Some(j) = rest[i..].find('}') else { break };
+        let inner = &rest[i + 1..i + j];
+        out.push_str(&rest[..i]);
+        match inner.split_once('|') {
+            Some((name, text)) => {
+                mentioned.push(name.to_string());
+                let g = exercise.given(name);
+                let same = g
+                    .zip(chapter.given(name))
+                    .is_some_and(|(g, c)| g.value == c.value);
+                match g {
+                    Some(g) if !same => out.push_str(&given_value(&g.value).inline(lang)),
+                    _ => out.push_str(text),
+                }
+            }
+            None => out.push_str(&rest[i..=i + j]),
+        }
+        rest = &rest[i + j + 1..];
+    }
+    out.push_str(rest);
+    let unmentioned: Vec<String> = exercise
+        .givens
+        .iter()
+        .filter(|g| !mentioned.contains(&g.name))
+        .filter_map(|g| {
+            let c = chapter.given(&g.name)?;
+            (c.value != g.value).then(|| {
+                let unit = if g.unit.is_empty() || g.unit == "deg" {
+                    if g.unit == "deg" {
+                        "°".to_string()
+                    } else {
+                        String::new()
+                    }
+                } else {
+                    format!(" {}", g.unit)
+                };
+                format!("{} = {}{unit}", g.name, given_value(&g.value).inline(lang))
+            })
+        })
+        .collect();
+    if !unmentioned.is_empty() {
+        out += &match lang {
+            Lang::En => format!(" (In this variant: {}.)", unmentioned.join(", ")),
+            Lang::Pt => format!(" (Nesta variante: {}.)", unmentioned.join("; ")),
+        };
+    }
+    out
+}
+
+/// A given's value as a report value.
+fn given_value(v: &exercise::GivenValue) -> Value {
+    use exercise::GivenValue;
+    match v {
+        GivenValue::Number(x) => Value::Number(*x),
+        GivenValue::Numbers(v) => Value::Vector(v.clone()),
+        GivenValue::Text(t) => Value::Text(t.clone()),
+    }
 }
 
 /// Checks `exercise` against `specs`, runs `solve` on it and gathers the solution: the path
@@ -186,20 +275,16 @@ fn in_the_givens_unit(e: crate::Error, exercise: &Exercise) -> crate::Error {
 
 /// The givens with their meanings, one per line of the solution.
 fn givens(exercise: &Exercise, lang: Lang) -> Vec<GivenLine> {
-    use exercise::GivenValue;
     exercise
         .givens
         .iter()
         .map(|g| GivenLine {
             name: g.name.clone(),
-            value: match &g.value {
-                GivenValue::Number(x) => Value::Number(*x),
-                GivenValue::Numbers(v) => Value::Vector(v.clone()),
-                GivenValue::Text(t) => Value::Text(t.clone()),
-            },
+            value: given_value(&g.value),
             unit: g.unit.clone(),
             meaning: g.meaning.get(lang).to_string(),
             assumed: g.assumed,
+            chapter: None,
         })
         .collect()
 }
