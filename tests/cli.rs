@@ -687,3 +687,46 @@ fn a_refused_given_is_named_as_the_user_set_it() {
         "theta: 100° (1,74533 rad) está fora do domínio",
     );
 }
+
+/// A malformed file names the field, not only a line and column: its path in the document.
+#[test]
+fn a_malformed_file_names_the_field() {
+    let dir = std::env::temp_dir().join(format!("luz-field-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let edit = |file: &str, f: &dyn Fn(&mut serde_json::Value)| {
+        let mut v: serde_json::Value = serde_json::from_str(
+            &std::fs::read_to_string(format!("{}/{file}", env!("CARGO_MANIFEST_DIR"))).unwrap(),
+        )
+        .unwrap();
+        f(&mut v);
+        let p = dir.join(file.replace('/', "-"));
+        std::fs::write(&p, v.to_string()).unwrap();
+        p
+    };
+    let out = dir.join("o.png");
+    let o = out.to_str().unwrap();
+    let scene = edit("exercises/scenes/four-spheres.json", &|v| {
+        v["materials"]["glass"]["ior"] = serde_json::json!([1])
+    });
+    fails(
+        &["trace", scene.to_str().unwrap(), "-o", o],
+        "scene file, materials.glass.ior: invalid type",
+    );
+    let room = edit("exercises/rooms/unit-cube.json", &|v| {
+        v["quads"][3]["reflectance"] = "x".into()
+    });
+    fails(
+        &["radiosity", room.to_str().unwrap()],
+        "room file, quads[3].reflectance:",
+    );
+    fails_pt(
+        &["radiosity", room.to_str().unwrap()],
+        "arquivo da sala, quads[3].reflectance:",
+    );
+    let ex = edit("exercises/6.8.json", &|v| v["section"] = 3.into());
+    fails(
+        &["solve", "--file", ex.to_str().unwrap()],
+        "exercise file, section: invalid type",
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

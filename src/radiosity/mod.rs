@@ -272,12 +272,10 @@ impl RoomSpec {
     /// assert!(bad.unwrap_err().to_string().contains("colour"));
     /// ```
     pub fn from_json(text: &str) -> Result<Self> {
-        serde_json::from_str(text).map_err(|e| {
-            Error::invalid(
-                Texts::by(|l| l.pick("room file", "arquivo da sala").into()),
-                crate::report::messages::json_problem(&e),
-            )
-        })
+        crate::report::messages::from_json_at(
+            text,
+            Texts::by(|l| l.pick("room file", "arquivo da sala").into()),
+        )
     }
 
     /// Cuts the quads into patches, checking every quad: finite, planar, convex corners of

@@ -252,6 +252,31 @@ pub(crate) const PHRASES: &[(&str, &str)] = &[
     ),
 ];
 
+/// Parses JSON `text` as a `T` (a scene, a room, an exercise); an error names `what`, the path
+/// of the field in the document (`objects[2].radius`) and the problem with its line and column.
+///
+/// ```
+/// # use luz::report::Lang;
+/// let e = luz::trace::scene::SceneSpec::from_json(r#"{ "camera": { "width": "x" } }"#).unwrap_err();
+/// assert!(e.message(Lang::En).starts_with("scene file, camera.width: invalid type"), "{}", e.message(Lang::En));
+/// ```
+pub(crate) fn from_json_at<T: serde::de::DeserializeOwned>(
+    text: &str,
+    what: crate::report::Texts,
+) -> crate::Result<T> {
+    let de = &mut serde_json::Deserializer::from_str(text);
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        let path = e.path().to_string();
+        let problem = json_problem(e.inner());
+        let location = if path.is_empty() || path == "." {
+            what
+        } else {
+            crate::report::Texts::by(|l| format!("{}, {path}", what.get(l)))
+        };
+        crate::Error::invalid(location, problem)
+    })
+}
+
 /// A serde_json error as a problem in both languages: what is wrong, then where (line and
 /// column). The common messages are translated; any other keeps serde's English after a
 /// Portuguese lead.

@@ -165,12 +165,10 @@ impl Exercise {
     /// assert!(e.to_string().contains("section"));
     /// ```
     pub fn from_json(text: &str) -> Result<Self> {
-        serde_json::from_str(text).map_err(|e| {
-            Error::invalid(
-                Texts::by(|l| l.pick("exercise file", "arquivo de exercício").into()),
-                crate::report::messages::json_problem(&e),
-            )
-        })
+        crate::report::messages::from_json_at(
+            text,
+            Texts::by(|l| l.pick("exercise file", "arquivo de exercício").into()),
+        )
     }
 
     /// Checks the givens against a solver's specs: each spec present once with a value of its

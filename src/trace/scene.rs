@@ -630,12 +630,7 @@ impl SceneSpec {
     /// assert!(SceneSpec::from_json("{}").unwrap_err().to_string().contains("camera"));
     /// ```
     pub fn from_json(text: &str) -> Result<Self> {
-        serde_json::from_str(text).map_err(|e| {
-            Error::invalid(
-                bi("scene file", "arquivo da cena"),
-                crate::report::messages::json_problem(&e),
-            )
-        })
+        crate::report::messages::from_json_at(text, bi("scene file", "arquivo da cena"))
     }
 
     /// Checks everything and builds the scene: the camera; every material's coefficients
