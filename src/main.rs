@@ -501,6 +501,7 @@ fn main() -> ExitCode {
                     height,
                     samples,
                     max_memory_gib: max_memory,
+                    lang,
                 })
             }
         }

@@ -321,3 +321,38 @@ fn a_room_too_large_for_memory_is_refused_before_the_work() {
         .assert()
         .success();
 }
+
+/// The text output speaks the user's language whole: Portuguese words, the decimal comma, no
+/// e-notation.
+#[test]
+fn the_text_output_is_portuguese_in_portuguese() {
+    let out = luz()
+        .args(["radiosity", &room("unit-cube.json"), "--lang", "pt"])
+        .assert()
+        .success();
+    let text = String::from_utf8_lossy(&out.get_output().stdout).to_string();
+    for word in [
+        "96 retalhos",
+        "fatores de forma: exato",
+        "iterações",
+        "resíduo final",
+        "retalho",
+        "superfície",
+    ] {
+        assert!(text.contains(word), "{word:?} missing in:\n{text}");
+    }
+    for english in [
+        "patches",
+        "iterations",
+        "residual",
+        "surface",
+        "form factors",
+    ] {
+        assert!(
+            !text.contains(english),
+            "{english:?} in Portuguese output:\n{text}"
+        );
+    }
+    assert!(text.contains("0,15366"), "no decimal comma:\n{text}");
+    assert!(!text.contains("e-"), "e-notation:\n{text}");
+}

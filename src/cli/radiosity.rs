@@ -34,6 +34,8 @@ pub struct Args {
     pub height: Option<usize>,
     /// Anti-aliasing samples per pixel side.
     pub samples: usize,
+    /// The language of the text output.
+    pub lang: Lang,
     /// The memory the form-factor matrix may take, in GiB (default: 80 % of what is available).
     pub max_memory_gib: Option<f64>,
 }
@@ -239,76 +241,136 @@ pub fn run(a: &Args) -> Result<String, Failure> {
     };
     match a.format {
         Format::Json => Ok(serde_json::to_string_pretty(&out)? + "\n"),
-        Format::Text => Ok(text(&out)),
+        Format::Text => Ok(text(&out, a.lang)),
     }
 }
 
-fn text(o: &Out) -> String {
-    let mut s = String::new();
-    let _ = writeln!(s, "{} — {} patches", o.room, o.patches.len());
-    let method = match o.form_factors {
-        FormFactorMethod::Exact { order } => {
-            format!("exact (contour integral, Gauss order {order}; ignores occlusion)")
+fn text(o: &Out, l: Lang) -> String {
+    let pick = |en: &'static str, pt: &'static str| l.pick(en, pt);
+    // Fixed decimals, with the language's decimal separator.
+    let fixed = |x: f64, d: usize| {
+        let t = format!("{x:.d$}");
+        if l == Lang::Pt {
+            t.replace('.', ",")
+        } else {
+            t
         }
-        FormFactorMethod::Hemicube { resolution } => format!("hemicube, resolution {resolution}"),
+    };
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "{} — {} {}",
+        o.room,
+        o.patches.len(),
+        pick("patches", "retalhos")
+    );
+    let method = match o.form_factors {
+        FormFactorMethod::Exact { order } => match l {
+            Lang::En => format!("exact (contour integral, Gauss order {order}; ignores occlusion)"),
+            Lang::Pt => {
+                format!("exato (integral de contorno, ordem de Gauss {order}; ignora a oclusão)")
+            }
+        },
+        FormFactorMethod::Hemicube { resolution } => {
+            format!(
+                "{} {resolution}",
+                pick("hemicube, resolution", "hemicubo, resolução")
+            )
+        }
     };
     let method = match (o.form_factors_chosen, o.form_factors) {
-        (true, FormFactorMethod::Exact { .. }) => {
-            format!("{method}, chosen: nothing in the room occludes")
-        }
-        (true, FormFactorMethod::Hemicube { .. }) => {
-            format!("{method}, chosen: patches in the room occlude one another")
-        }
+        (true, FormFactorMethod::Exact { .. }) => format!(
+            "{method}, {}",
+            pick(
+                "chosen: nothing in the room occludes",
+                "escolhido: nada na sala faz oclusão"
+            )
+        ),
+        (true, FormFactorMethod::Hemicube { .. }) => format!(
+            "{method}, {}",
+            pick(
+                "chosen: patches in the room occlude one another",
+                "escolhido: há retalhos que se ocultam uns aos outros"
+            )
+        ),
         _ => method,
     };
     let _ = writeln!(
         s,
-        "form factors: {method} ({:.3} s)",
-        o.seconds_form_factors
+        "{}: {method} ({} s)",
+        pick("form factors", "fatores de forma"),
+        fixed(o.seconds_form_factors, 3)
     );
     let solver = match o.solver {
         Solver::Jacobi => "Jacobi",
         Solver::GaussSeidel => "Gauss–Seidel",
-        Solver::Progressive => "progressive refinement",
+        Solver::Progressive => pick("progressive refinement", "refinamento progressivo"),
     };
-    let _ = writeln!(s, "solver: {solver} ({:.3} s)", o.seconds_solve);
+    let _ = writeln!(
+        s,
+        "{}: {solver} ({} s)",
+        pick("solver", "método"),
+        fixed(o.seconds_solve, 3)
+    );
     for (k, c) in o.channels.iter().enumerate() {
         let name = if o.channels.len() == 1 {
-            "grey"
+            pick("grey", "cinza")
         } else {
-            ["red", "green", "blue"][k]
+            [
+                pick("red", "vermelho"),
+                pick("green", "verde"),
+                pick("blue", "azul"),
+            ][k]
         };
         let _ = writeln!(
             s,
-            "  {name}: {} iterations, final residual {:.3e}{}",
+            "  {name}: {} {}, {} {}{}",
             c.iterations,
-            c.final_residual,
+            pick("iterations", "iterações"),
+            pick("final residual", "resíduo final"),
+            l.num(c.final_residual),
             if c.converged {
                 ""
             } else {
-                " (NOT converged: iteration cap reached)"
+                pick(
+                    " (NOT converged: iteration cap reached)",
+                    " (NÃO convergiu: limite de iterações atingido)",
+                )
             }
         );
     }
+    let (b_r, b_g, b_b) = match l {
+        Lang::En => ("B red", "B green", "B blue"),
+        Lang::Pt => ("B vermelho", "B verde", "B azul"),
+    };
     let _ = writeln!(
         s,
-        "\n{:>6} {:>5}  {:<28} {:>10} {:>10} {:>10}",
-        "patch", "quad", "surface", "B red", "B green", "B blue"
+        "\n{:>7} {:>5}  {:<28} {:>11} {:>11} {:>11}",
+        pick("patch", "retalho"),
+        pick("quad", "quadr."),
+        pick("surface", "superfície"),
+        b_r,
+        b_g,
+        b_b
     );
     for p in &o.patches {
         let _ = writeln!(
             s,
-            "{:>6} {:>5}  {:<28} {:>10.5} {:>10.5} {:>10.5}",
+            "{:>7} {:>5}  {:<28} {:>11} {:>11} {:>11}",
             p.index,
             p.quad,
             truncate(p.surface, 28),
-            p.radiosity[0],
-            p.radiosity[1],
-            p.radiosity[2]
+            fixed(p.radiosity[0], 5),
+            fixed(p.radiosity[1], 5),
+            fixed(p.radiosity[2], 5)
         );
     }
     if let Some(path) = &o.image {
-        let _ = writeln!(s, "\nimage written to {path}");
+        let _ = writeln!(
+            s,
+            "\n{} {path}",
+            pick("image written to", "imagem gravada em")
+        );
     }
     s
 }
