@@ -36,7 +36,8 @@ enum Command {
         /// Solve the exercise in this file (same schema as exercises/6.N.json).
         #[arg(long)]
         file: Option<std::path::PathBuf>,
-        /// Change a given: NAME=VALUE, with a unit if it has one (theta=45deg, d=3m, N=1,2,3).
+        /// Change a given: NAME=VALUE, with a unit if it has one (theta=45deg, d=3m, N=1,2,3);
+        /// ID:NAME=VALUE (6.8:D=10) names the exercise when several are solved.
         #[arg(long = "set", value_name = "NAME=VALUE")]
         sets: Vec<String>,
         #[command(flatten)]
@@ -44,6 +45,9 @@ enum Command {
     },
     /// Print the answer key: all 22 exercises solved.
     Key {
+        /// Change a given of one exercise: ID:NAME=VALUE (as 6.8:D=10); repeatable.
+        #[arg(long = "set", value_name = "ID:NAME=VALUE")]
+        sets: Vec<String>,
         #[command(flatten)]
         out: OutArgs,
     },
@@ -331,7 +335,7 @@ fn main() -> ExitCode {
             sets,
             out,
         } => cli::solver::solve_cmd(&ids, all, file.as_deref(), &sets, out.format(), lang),
-        Command::Key { out } => cli::solver::key(out.format(), lang),
+        Command::Key { sets, out } => cli::solver::key(&sets, out.format(), lang),
         Command::Calc {
             formula,
             args,

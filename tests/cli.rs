@@ -730,3 +730,33 @@ fn a_malformed_file_names_the_field() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// `--set ID:NAME=VALUE` changes one exercise of several, in `solve` and in `key` (whose
+/// statement then says so); a bare NAME=VALUE with several exercises, or an id not among them,
+/// is refused naming the --set.
+#[test]
+fn set_names_the_exercise_among_several_and_works_in_the_key() {
+    let key = stdout(&["key", "--set", "6.8:D=10"]);
+    assert!(key.contains("are 10 m apart"), "the key's statement");
+    assert!(key.contains("D = 10 m (changed; the chapter gives 6 m)"));
+    assert!(
+        key.contains("distance from source 1 = 6.66667 m"),
+        "10 · 2/3"
+    );
+    let two = stdout(&[
+        "solve", "6.8", "6.9", "--set", "6.8:D=10", "--set", "6.9:h=4",
+    ]);
+    assert!(
+        two.contains("are 10 m apart") && two.contains("hangs 4 m above"),
+        "{two}"
+    );
+    fails(
+        &["solve", "6.8", "6.9", "--set", "D=10"],
+        "with several exercises, name it: ID:D=10",
+    );
+    fails(
+        &["key", "--set", "6.30:D=1"],
+        "exercise 6.30 is not among those solved",
+    );
+    fails_pt(&["key", "--set", "6.8:D"], "esperado NOME=VALOR");
+}

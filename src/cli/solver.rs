@@ -78,21 +78,7 @@ pub fn solve_cmd(
             exercises.push(builtin(id)?);
         }
     }
-    if !sets.is_empty() && exercises.len() != 1 {
-        return Err(Failure::new(
-            "--set changes the givens of one exercise; solve one at a time",
-            "--set muda os dados de um exercício; resolva um de cada vez",
-        ));
-    }
-    for s in sets {
-        let (k, v) = s.split_once('=').ok_or_else(|| {
-            Failure::new(
-                format!("--set {s:?}: expected NAME=VALUE"),
-                format!("--set {s:?}: esperado NOME=VALOR"),
-            )
-        })?;
-        exercises[0].set_in(k.trim(), v, lang)?;
-    }
+    apply_sets(&mut exercises, sets, lang)?;
     let solutions = exercises
         .iter()
         .map(|e| solve(e, lang))
@@ -100,9 +86,55 @@ pub fn solve_cmd(
     Ok(render(&solutions, format, lang, bold(format))?)
 }
 
-/// `luz key`.
-pub fn key(format: Format, lang: Lang) -> Result<String, Failure> {
-    let key = answer_key(lang)?;
+/// Applies `--set` values: `NAME=VALUE` when there is one exercise, `ID:NAME=VALUE` (as
+/// `6.8:D=10`) for one of several. Errors name the `--set` and what is expected.
+fn apply_sets(exercises: &mut [Exercise], sets: &[String], lang: Lang) -> Result<(), Failure> {
+    for s in sets {
+        let (target, assignment) = match s.split_once(':') {
+            Some((id, rest)) if !id.contains('=') => (Some(id.trim()), rest),
+            _ => (None, s.as_str()),
+        };
+        let (k, v) = assignment.split_once('=').ok_or_else(|| {
+            Failure::new(
+                format!("--set {s:?}: expected NAME=VALUE (or ID:NAME=VALUE)"),
+                format!("--set {s:?}: esperado NOME=VALOR (ou ID:NOME=VALOR)"),
+            )
+        })?;
+        let e = match target {
+            Some(id) => exercises.iter_mut().find(|e| e.id == id).ok_or_else(|| {
+                Failure::new(
+                    format!("--set {s}: exercise {id} is not among those solved"),
+                    format!("--set {s}: o exercício {id} não está entre os resolvidos"),
+                )
+            })?,
+            None if exercises.len() == 1 => &mut exercises[0],
+            None => {
+                return Err(Failure::new(
+                    format!("--set {s}: with several exercises, name it: ID:{s} (as 6.8:D=10)"),
+                    format!("--set {s}: com vários exercícios, diga qual: ID:{s} (como 6.8:D=10)"),
+                ));
+            }
+        };
+        e.set_in(k.trim(), v, lang)?;
+    }
+    Ok(())
+}
+
+/// `luz key`: the answer key of all 22 exercises, with `--set ID:NAME=VALUE` changes.
+pub fn key(sets: &[String], format: Format, lang: Lang) -> Result<String, Failure> {
+    if sets.is_empty() {
+        let key = answer_key(lang)?;
+        return Ok(render(&key, format, lang, bold(format))?);
+    }
+    let mut exercises = ids()
+        .iter()
+        .map(|id| builtin(id))
+        .collect::<luz::Result<Vec<_>>>()?;
+    apply_sets(&mut exercises, sets, lang)?;
+    let key = exercises
+        .iter()
+        .map(|e| solve(e, lang))
+        .collect::<luz::Result<Vec<_>>>()?;
     Ok(render(&key, format, lang, bold(format))?)
 }
 
