@@ -275,7 +275,10 @@ fn bad_input_is_exit_2_with_a_clear_message() {
     fails(&["solve", "6.8", "--set", "D"], "NAME=VALUE");
     fails(&["solve", "6.8", "--set", "D=abc"], "expected a number");
     fails(&["solve", "6.1", "--set", "I=-3"], "I = -3");
-    fails(&["solve", "6.1", "6.2", "--set", "I=3"], "one at a time");
+    fails(
+        &["solve", "6.1", "6.2", "--set", "I=3"],
+        "with several exercises, name it: ID:I=3",
+    );
     fails(&["calc", "snel"], "snell");
     fails(&["calc", "snell", "n1=0", "n2=1", "theta=10deg"], "n1 = 0");
     fails(&["calc", "isotropic-flux", "I=-1"], "I = -1");
