@@ -356,3 +356,28 @@ fn the_text_output_is_portuguese_in_portuguese() {
     assert!(text.contains("0,15366"), "no decimal comma:\n{text}");
     assert!(!text.contains("e-"), "e-notation:\n{text}");
 }
+
+/// Emissions so large that the radiosities could overflow are refused before solving, naming
+/// the patch and its emission (it used to print "converged" with null values, then "diverged").
+#[test]
+fn an_emission_that_would_overflow_is_refused_naming_it() {
+    let dir = scratch("overflow");
+    let text = std::fs::read_to_string(room("unit-cube.json")).unwrap();
+    let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    v["quads"][1]["emission"] = 1e308.into();
+    let big = write(&dir, "big.json", &v.to_string());
+    fails_with(
+        &["radiosity", big.to_str().unwrap()],
+        "emission = 10³⁰⁸ is too large",
+    );
+    fails_with(
+        &["radiosity", big.to_str().unwrap(), "--lang", "pt"],
+        "emissão = 10³⁰⁸ é grande demais",
+    );
+    v["quads"][1]["emission"] = 1e290.into();
+    let fine = write(&dir, "fine.json", &v.to_string());
+    luz()
+        .args(["radiosity", fine.to_str().unwrap()])
+        .assert()
+        .success();
+}

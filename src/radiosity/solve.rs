@@ -118,6 +118,31 @@ fn check_channel(n: usize, e: &[f64], rho: &[f64]) -> Result<()> {
             ));
         }
     }
+    // Every B is at most max E / (1 − max ρ) (the rows sum to at most 1): refuse a room whose
+    // radiosities could pass the largest f64, naming its brightest emitter.
+    let rho_max = rho.iter().copied().fold(0.0, f64::max);
+    if let Some((k, e_k)) = e
+        .iter()
+        .copied()
+        .enumerate()
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+        .filter(|(_, e_max)| (e_max / (1.0 - rho_max)).is_nan() || e_max / (1.0 - rho_max) >= 1e300)
+    {
+        return Err(Error::invalid(
+            patch(k),
+            Texts::by(|l| {
+                format!(
+                    "{} = {} {}",
+                    l.pick("emission", "emissão"),
+                    l.num(e_k),
+                    l.pick(
+                        "is too large: with the room's reflectances the radiosities could pass 10³⁰⁰ (lower the emissions)",
+                        "é grande demais: com as refletâncias da sala as radiosidades poderiam passar de 10³⁰⁰ (reduza as emissões)"
+                    )
+                )
+            }),
+        ));
+    }
     Ok(())
 }
 
