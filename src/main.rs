@@ -456,28 +456,16 @@ fn main() -> ExitCode {
             samples,
             max_memory,
         } => {
-            if let Some(m) = max_memory.filter(|m| !(m.is_finite() && *m > 0.0)) {
-                Err(Failure::by(|l| {
-                    format!(
-                        "--max-memory = {}: {}",
-                        l.num(m),
-                        l.pick(
-                            "expected a finite number of GiB > 0",
-                            "esperado um número finito de GiB > 0"
-                        )
-                    )
-                }))
-            } else if let Some(e) = exposure.filter(|e| !(e.is_finite() && *e > 0.0)) {
-                Err(Failure::by(|l| {
-                    format!(
-                        "--exposure = {}: {}",
-                        l.num(e),
-                        l.pick(
-                            "expected a finite number > 0",
-                            "esperado um número finito > 0"
-                        )
-                    )
-                }))
+            let checked = max_memory
+                .map(|m| cli::positive_flag("--max-memory", m))
+                .transpose()
+                .and_then(|_| {
+                    exposure
+                        .map(|e| cli::positive_flag("--exposure", e))
+                        .transpose()
+                });
+            if let Err(failure) = checked {
+                Err(failure)
             } else {
                 cli::radiosity::run(&cli::radiosity::Args {
                     room,

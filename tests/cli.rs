@@ -641,7 +641,7 @@ fn unbounded_work_is_refused_before_it_starts() {
     );
     fails(
         &["trace", &scene, "--max-rays", "0", "-o", o],
-        "--max-rays 0",
+        "--max-rays = 0",
     );
     // The bound, lowered on purpose, refuses a small render; raised, lets it run.
     fails(

@@ -65,6 +65,24 @@ impl Failure {
     }
 }
 
+/// `value` if it is finite and > 0, else a refusal naming `flag` and the value.
+pub fn positive_flag(flag: &str, value: f64) -> Result<f64, Failure> {
+    if value.is_finite() && value > 0.0 {
+        return Ok(value);
+    }
+    let flag = flag.to_string();
+    Err(Failure::by(move |l| {
+        format!(
+            "{flag} = {}: {}",
+            l.num(value),
+            l.pick(
+                "expected a finite number > 0",
+                "esperado um número finito > 0"
+            )
+        )
+    }))
+}
+
 /// The largest scene, room or exercise file luz reads (JSON): 16 MiB, far above any real one.
 pub const MAX_JSON_BYTES: u64 = 16 << 20;
 /// The largest mesh (OBJ) file luz reads: 256 MiB (some millions of triangles).

@@ -4,7 +4,7 @@ use super::Failure;
 use luz::report::Lang;
 use luz::report::render::{Format, render};
 use luz::solver::exercise::Exercise;
-use luz::solver::{answer_key, builtin, calc, ids, solve};
+use luz::solver::{builtin, calc, ids, solve};
 use std::io::IsTerminal;
 
 /// The language: the flag if given, else the locale variables as POSIX ranks them
@@ -122,20 +122,8 @@ fn apply_sets(exercises: &mut [Exercise], sets: &[String], lang: Lang) -> Result
 
 /// `luz key`: the answer key of all 22 exercises, with `--set ID:NAME=VALUE` changes.
 pub fn key(sets: &[String], format: Format, lang: Lang) -> Result<String, Failure> {
-    if sets.is_empty() {
-        let key = answer_key(lang)?;
-        return Ok(render(&key, format, lang, bold(format))?);
-    }
-    let mut exercises = ids()
-        .iter()
-        .map(|id| builtin(id))
-        .collect::<luz::Result<Vec<_>>>()?;
-    apply_sets(&mut exercises, sets, lang)?;
-    let key = exercises
-        .iter()
-        .map(|e| solve(e, lang))
-        .collect::<luz::Result<Vec<_>>>()?;
-    Ok(render(&key, format, lang, bold(format))?)
+    // The key is `solve --all`: every built-in exercise, with the changes asked for.
+    solve_cmd(&[], true, None, sets, format, lang)
 }
 
 /// `luz calc`.

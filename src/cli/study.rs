@@ -239,18 +239,7 @@ pub fn advise(
     tolerance: f64,
     format: TableFormat,
 ) -> Result<String, Failure> {
-    if !(tolerance.is_finite() && tolerance > 0.0) {
-        return Err(Failure::by(|l| {
-            format!(
-                "--tolerance {}: {}",
-                l.num(tolerance),
-                l.pick(
-                    "expected a finite number > 0",
-                    "esperado um número finito > 0"
-                )
-            )
-        }));
-    }
+    super::positive_flag("--tolerance", tolerance)?;
     let text = super::read_input(
         ("scene file", "o arquivo da cena"),
         scene,

@@ -87,19 +87,7 @@ pub fn run(a: &Args) -> Result<String, Failure> {
             )
         }));
     }
-    if !(a.max_rays.is_finite() && a.max_rays > 0.0) {
-        let m = a.max_rays;
-        return Err(Failure::by(|l| {
-            format!(
-                "--max-rays {}: {}",
-                l.num(m),
-                l.pick(
-                    "expected a finite number > 0",
-                    "esperado um número finito > 0"
-                )
-            )
-        }));
-    }
+    super::positive_flag("--max-rays", a.max_rays)?;
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     if let Some(t) = a.threads.filter(|t| *t == 0 || *t > 8 * cores) {
         let most = 8 * cores;

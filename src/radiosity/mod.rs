@@ -502,7 +502,7 @@ impl Room {
             }
         }
         if let FormFactorMethod::Exact { .. } = method
-            && let Some(i) = (0..n).find(|&i| f.row_sum(i) > 1.0 + 1e-9)
+            && let Some(i) = (0..n).find(|&i| f.row_sum(i) > 1.0 + solve::ROW_SUM_SLACK)
         {
             // The contour integral counts every patch as fully visible: with occluders (the
             // Cornell box's blocks) a row counts some of the hemisphere twice.
@@ -726,7 +726,7 @@ impl Room {
         }
         camera.validate()?;
         let total = (camera.width * camera.height).saturating_mul(samples * samples);
-        if total > 1 << 26 {
+        if total > crate::image::MAX_PIXELS {
             return Err(Error::Domain {
                 name: "samples",
                 value: samples as f64,

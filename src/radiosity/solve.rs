@@ -121,13 +121,12 @@ fn check_channel(n: usize, e: &[f64], rho: &[f64]) -> Result<()> {
     // Every B is at most max E / (1 − max ρ) (the rows sum to at most 1): refuse a room whose
     // radiosities could pass the largest f64, naming its brightest emitter.
     let rho_max = rho.iter().copied().fold(0.0, f64::max);
-    if let Some((k, e_k)) = e
+    let brightest = e
         .iter()
         .copied()
         .enumerate()
-        .max_by(|a, b| a.1.total_cmp(&b.1))
-        .filter(|(_, e_max)| (e_max / (1.0 - rho_max)).is_nan() || e_max / (1.0 - rho_max) >= 1e300)
-    {
+        .max_by(|a, b| a.1.total_cmp(&b.1));
+    if let Some((k, e_k)) = brightest.filter(|(_, e_max)| e_max / (1.0 - rho_max) >= 1e300) {
         return Err(Error::invalid(
             patch(k),
             Texts::by(|l| {
@@ -146,12 +145,16 @@ fn check_channel(n: usize, e: &[f64], rho: &[f64]) -> Result<()> {
     Ok(())
 }
 
-/// F ≥ 0, finite, rows summing to at most 1 + 10⁻⁹; rows checked in parallel, the first bad
-/// row reported.
+/// How far above 1 a row of F may sum from rounding alone.
+pub(crate) const ROW_SUM_SLACK: f64 = 1e-9;
+
+/// F ≥ 0, finite, rows summing to at most 1 + [`ROW_SUM_SLACK`]; rows checked in parallel, the
+/// first bad row reported.
 fn check_matrix(f: &FormFactors) -> Result<()> {
     let bad = (0..f.len()).into_par_iter().find_first(|&i| {
         let row = f.row(i);
-        row.iter().any(|x| !(x.is_finite() && *x >= 0.0)) || row.iter().sum::<f64>() > 1.0 + 1e-9
+        row.iter().any(|x| !(x.is_finite() && *x >= 0.0))
+            || row.iter().sum::<f64>() > 1.0 + ROW_SUM_SLACK
     });
     let Some(i) = bad else {
         return Ok(());
@@ -303,20 +306,16 @@ pub fn gauss_seidel(
     rho: &[f64],
     opts: &SolveOptions,
 ) -> Result<Solution> {
-    check(f, e, rho, opts)?;
-    converge(e.to_vec(), opts, None, |b| {
-        for i in 0..b.len() {
-            b[i] = e[i] + rho[i] * gather(f.row(i), b);
-        }
-        residual(f, e, rho, b)
-    })
+    let mut one = gauss_seidel_channels(f, &[e], &[rho], opts)?;
+    Ok(one.remove(0))
 }
 
 /// [`gauss_seidel`] for several channels (R, G, B) of one room at once: each sweep reads each
 /// row of F once for every channel still iterating, so the matrix — the cost, once it no longer
 /// fits in the caches — is read once per sweep instead of once per channel. Each channel
-/// stops at its own tolerance and gets exactly the values and iteration count that
-/// [`gauss_seidel`] alone gives it. Errors: those of [`gauss_seidel`] (the first to happen).
+/// stops at its own tolerance and gets exactly the values and iteration count it gets alone
+/// ([`gauss_seidel`] is this function with one channel). Errors: the checks of the module
+/// (the first to happen), divergence.
 ///
 /// ```
 /// use luz::radiosity::{form_factor_matrix::FormFactors, solve::{gauss_seidel, gauss_seidel_channels, SolveOptions}};
@@ -324,8 +323,14 @@ pub fn gauss_seidel(
 /// let o = SolveOptions::default();
 /// let (e, rho) = ([1.0, 0.0], [[0.5, 0.5], [0.2, 0.9]]);
 /// let both = gauss_seidel_channels(&f, &[&e, &e], &[&rho[0], &rho[1]], &o)?;
-/// assert_eq!(both[0], gauss_seidel(&f, &e, &rho[0], &o)?);
+/// // B₁ = 1/(1 − ρ₁ρ₂/4), B₂ = ρ₂ B₁/2 for each channel (solved by hand).
+/// for (s, [r1, r2]) in both.iter().zip(rho) {
+///     let b1 = 1.0 / (1.0 - r1 * r2 / 4.0);
+///     assert!((s.radiosity[0] - b1).abs() < 1e-9 && (s.radiosity[1] - r2 * b1 / 2.0).abs() < 1e-9);
+/// }
+/// // A channel's result does not depend on the others being solved beside it.
 /// assert_eq!(both[1], gauss_seidel(&f, &e, &rho[1], &o)?);
+/// assert!(both[1].iterations < both[0].iterations); // ρ₁ρ₂ = 0.18 contracts faster than 0.25
 /// # Ok::<(), luz::Error>(())
 /// ```
 pub fn gauss_seidel_channels(

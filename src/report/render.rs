@@ -64,7 +64,7 @@ fn words(lang: Lang) -> Words {
 }
 
 /// A unit after a value: `45°`, `3 m`; words take no unit.
-fn with_unit(text: String, v: &Value, unit: &str) -> String {
+pub(crate) fn with_unit(text: String, v: &Value, unit: &str) -> String {
     if unit.is_empty() || text.is_empty() || matches!(v, Value::Text(_)) {
         text
     } else if unit == "°" || unit == "deg" {

@@ -140,13 +140,15 @@ pub fn solve(exercise: &Exercise, lang: Lang) -> Result<Solution> {
     let chapter = Exercise::from_json(e.file)?;
     let exercise = exercise.in_units_of(&chapter)?;
     let mut s = run(&exercise, e.specs, e.solve, lang)?;
-    // The statement from its template, and the givens changed from the chapter's marked.
-    s.statement = statement(&exercise, &chapter, lang);
+    // The givens changed from the chapter's: marked with its value, and in the statement.
+    let mut changed = Vec::new();
     for (line, g) in s.givens.iter_mut().zip(&exercise.givens) {
         if let Some(c) = chapter.given(&g.name).filter(|c| c.value != g.value) {
             line.chapter = Some(given_value(&c.value));
+            changed.push(g.name.as_str());
         }
     }
+    s.statement = statement(&exercise, &changed, lang);
     Ok(s)
 }
 
@@ -165,7 +167,7 @@ pub fn solve(exercise: &Exercise, lang: Lang) -> Result<Solution> {
 /// assert!(s.statement.contains("are 10 m apart"), "{}", s.statement);
 /// # Ok::<(), luz::Error>(())
 /// ```
-fn statement(exercise: &Exercise, chapter: &Exercise, lang: Lang) -> String {
+fn statement(exercise: &Exercise, changed: &[&str], lang: Lang) -> String {
     let template = exercise.statement.get(lang);
     let mut out = String::new();
     let mut mentioned = Vec::new();
@@ -176,13 +178,11 @@ fn statement(exercise: &Exercise, chapter: &Exercise, lang: Lang) -> String {
         out.push_str(&rest[..i]);
         match inner.split_once('|') {
             Some((name, text)) => {
-                mentioned.push(name.to_string());
-                let g = exercise.given(name);
-                let same = g
-                    .zip(chapter.given(name))
-                    .is_some_and(|(g, c)| g.value == c.value);
-                match g {
-                    Some(g) if !same => out.push_str(&given_value(&g.value).inline(lang)),
+                mentioned.push(name);
+                match exercise.given(name) {
+                    Some(g) if changed.contains(&name) => {
+                        out.push_str(&given_value(&g.value).inline(lang));
+                    }
                     _ => out.push_str(text),
                 }
             }
@@ -194,21 +194,11 @@ fn statement(exercise: &Exercise, chapter: &Exercise, lang: Lang) -> String {
     let unmentioned: Vec<String> = exercise
         .givens
         .iter()
-        .filter(|g| !mentioned.contains(&g.name))
-        .filter_map(|g| {
-            let c = chapter.given(&g.name)?;
-            (c.value != g.value).then(|| {
-                let unit = if g.unit.is_empty() || g.unit == "deg" {
-                    if g.unit == "deg" {
-                        "°".to_string()
-                    } else {
-                        String::new()
-                    }
-                } else {
-                    format!(" {}", g.unit)
-                };
-                format!("{} = {}{unit}", g.name, given_value(&g.value).inline(lang))
-            })
+        .filter(|g| changed.contains(&g.name.as_str()) && !mentioned.contains(&g.name.as_str()))
+        .map(|g| {
+            let v = given_value(&g.value);
+            let shown = crate::report::render::with_unit(v.inline(lang), &v, &g.unit);
+            format!("{} = {shown}", g.name)
         })
         .collect();
     if !unmentioned.is_empty() {

@@ -533,7 +533,7 @@ impl Scene {
     ) -> Result<(Image, RayCounts)> {
         let (w, h) = (self.camera.width, self.camera.height);
         let mut image = Image::new(w, h)?;
-        let (rows, total) = self.rows(opts, row_done, |row| row.to_vec());
+        let (rows, total) = self.rows(&self.all_rows(), opts, row_done, |row| row.to_vec());
         for (y, row) in rows.into_iter().enumerate() {
             image.pixels_mut()[y * w..(y + 1) * w].copy_from_slice(&row);
         }
@@ -568,7 +568,9 @@ impl Scene {
     ) -> Result<(Vec<u8>, RayCounts)> {
         Image::new(self.camera.width, self.camera.height)?; // the size check
         let map = crate::image::ToneMap::new(exposure);
-        let (rows, total) = self.rows(opts, row_done, |row| map.apply_pixels(row));
+        let (rows, total) = self.rows(&self.all_rows(), opts, row_done, |row| {
+            map.apply_pixels(row)
+        });
         Ok((rows.concat(), total))
     }
 
@@ -606,24 +608,18 @@ impl Scene {
             });
         }
         let map = crate::image::ToneMap::new(exposure);
-        let max_depth = opts.max_depth.unwrap_or(self.max_depth);
-        let rays = self.camera.rays();
-        let w = self.camera.width;
-        Ok(ys
-            .par_iter()
-            .map(|&y| {
-                let mut counts = RayCounts::default();
-                let row: Vec<[f64; 3]> = (0..w)
-                    .map(|x| self.pixel(&rays, x, y, opts, max_depth, &mut counts))
-                    .collect();
-                map.apply_pixels(&row)
-            })
-            .collect())
+        Ok(self.rows(ys, opts, &|_| {}, |row| map.apply_pixels(row)).0)
     }
 
-    /// Traces every row in parallel and turns each into `keep(row)` as soon as it is done.
+    /// Every row of the image, in order.
+    fn all_rows(&self) -> Vec<usize> {
+        (0..self.camera.height).collect()
+    }
+
+    /// Traces rows `ys` in parallel and turns each into `keep(row)` as soon as it is done.
     fn rows<T: Send>(
         &self,
+        ys: &[usize],
         opts: &RenderOptions,
         row_done: &(dyn Fn(usize) + Sync),
         keep: impl Fn(&[[f64; 3]]) -> T + Sync,
@@ -631,11 +627,11 @@ impl Scene {
         let w = self.camera.width;
         let max_depth = opts.max_depth.unwrap_or(self.max_depth);
         let rays = self.camera.rays();
-        let rows: Vec<(T, RayCounts)> = (0..self.camera.height)
-            .into_par_iter()
+        let rows: Vec<(T, RayCounts)> = ys
+            .par_iter()
             .map_init(
                 || vec![[0.0; 3]; w],
-                |row, y| {
+                |row, &y| {
                     let mut counts = RayCounts::default();
                     for (x, p) in row.iter_mut().enumerate() {
                         *p = self.pixel(&rays, x, y, opts, max_depth, &mut counts);
