@@ -52,12 +52,17 @@ fn json_strings(v: &serde_json::Value, out: &mut String) {
             out.push('\n');
         }
         serde_json::Value::Array(a) => a.iter().for_each(|x| json_strings(x, out)),
-        serde_json::Value::Object(o) => o.values().for_each(|x| json_strings(x, out)),
+        // An answer's "key" is an identifier, the same in every language, not text to read.
+        serde_json::Value::Object(o) => o
+            .iter()
+            .filter(|(k, _)| k.as_str() != "key")
+            .for_each(|(_, x)| json_strings(x, out)),
         _ => {}
     }
 }
 
-/// What a reader reads in one format: for JSON, the strings (its numbers are JSON numbers).
+/// What a reader reads in one format: for JSON, the strings (its numbers are JSON numbers)
+/// but the answers' stable keys.
 fn readable(key: &[Solution], format: Format, lang: Lang) -> String {
     let out = render(key, format, lang, false).unwrap();
     if format == Format::Json {

@@ -8,7 +8,7 @@
 //!   "assumptions": ["…"],
 //!   "steps": [ { "text": "…", "formula": "…", "latex": "…", "substituted": "…",
 //!                "value": 1.0, "unit": "" } ],
-//!   "answers": [ { "name": "t", "value": 1.0, "unit": "" } ] }
+//!   "answers": [ { "key": "t", "name": "t", "value": 1.0, "unit": "", "tolerance": 0.005 } ] }
 //! ```
 //!
 //! A value is one of the kinds of [`Value`]. Numbers are always finite.
@@ -91,12 +91,55 @@ impl Step {
 /// One answer.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Answer {
-    /// What it is (`Φ`, `θ_emergence_air`).
+    /// A stable identifier, the same in every language and every variant (`distance_1`, `t`):
+    /// what quizzes, `luz check` and other programs key on.
+    pub key: String,
+    /// What it is, in the solution's language (`Φ`, `distance from source 1`).
     pub name: String,
     /// The answer.
     pub value: Value,
     /// Its unit.
     pub unit: String,
+    /// How far a numeric answer may be from `value` (in its unit, for each of its numbers) and
+    /// still be right: [`answer_tolerance`]. Absent for words.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tolerance: Option<f64>,
+}
+
+/// The significant figures an answer is asked to: three, what a student with a calculator
+/// gives for the chapter's data, which has one to three.
+pub const SIGNIFICANT_FIGURES: i32 = 3;
+
+/// The tolerance of a numeric answer: half a unit in its [`SIGNIFICANT_FIGURES`]-th
+/// significant figure, 0.5 · 10^(⌊log₁₀ m⌋ − 2) for the largest magnitude m of its numbers (so
+/// relative, about 0.05 % to 0.5 %, and shared by a vector's components); 0.005 for an answer
+/// of 0, as for a value of order 1. Never 0; `None` for words and for no value.
+///
+/// ```
+/// use luz::report::{Value, solution::answer_tolerance};
+/// assert_eq!(answer_tolerance(&Value::Number(1256.6)), Some(0.5 * 10f64.powi(1)));
+/// assert_eq!(answer_tolerance(&Value::Number(4.0)), Some(0.005));
+/// assert_eq!(answer_tolerance(&Value::Vector(vec![-0.447, 0.894, 0.0])), Some(0.0005));
+/// assert_eq!(answer_tolerance(&Value::Number(0.0)), Some(0.005));
+/// assert_eq!(answer_tolerance(&Value::Text("yes".into())), None);
+/// ```
+#[must_use]
+pub fn answer_tolerance(value: &Value) -> Option<f64> {
+    if matches!(value, Value::Text(_) | Value::None) || !value.is_finite() {
+        return None;
+    }
+    let m = value.magnitude();
+    if m == 0.0 {
+        return Some(0.005);
+    }
+    // ⌊log₁₀ m⌋, corrected where log10 rounds across a power of ten.
+    let mut e = m.log10().floor() as i32;
+    if 10f64.powi(e) > m {
+        e -= 1;
+    } else if 10f64.powi(e + 1) <= m {
+        e += 1;
+    }
+    Some(0.5 * 10f64.powi(e - (SIGNIFICANT_FIGURES - 1)))
 }
 
 /// One given, as the solution lists it.
@@ -222,9 +265,13 @@ impl Work {
         self.note(format!("{label}{text}"));
     }
 
-    pub(crate) fn answer(&mut self, name: &str, value: Value, unit: &str) {
+    /// An answer: its stable `key`, its name in the solution's language, value and unit; the
+    /// tolerance follows from the value ([`answer_tolerance`]).
+    pub(crate) fn answer(&mut self, key: &str, name: &str, value: Value, unit: &str) {
         self.answers.push(Answer {
+            key: key.to_string(),
             name: name.to_string(),
+            tolerance: answer_tolerance(&value),
             value,
             unit: unit.to_string(),
         });

@@ -174,6 +174,7 @@ fn given(param: &Param, value: GivenValue, assumed: bool) -> Given {
             pt: param.pt.into(),
         },
         assumed,
+        draw: None,
     }
 }
 
@@ -222,6 +223,7 @@ pub fn calc(name: &str, args: &[&str], lang: Lang) -> Result<Solution> {
             en: String::new(),
             pt: String::new(),
         },
+        conditions: Vec::new(),
     };
     for a in args {
         let (k, v) = a.split_once('=').ok_or_else(|| {
@@ -338,7 +340,7 @@ fn snell(i: &Inputs, w: &mut Work) -> Result<()> {
         Refraction::Transmitted(t) => Value::Number(t.to_degrees()),
         Refraction::TotalInternalReflection => Value::Text(tir),
     };
-    w.answer("θₜ", answer, "°");
+    w.answer("refraction_angle", "θₜ", answer, "°");
     Ok(())
 }
 
@@ -359,7 +361,7 @@ fn critical(i: &Inputs, w: &mut Work) -> Result<()> {
             "nenhum: n₁ ≤ n₂, todo ângulo refrata",
         )),
     };
-    w.answer("θc", answer, "°");
+    w.answer("critical_angle", "θc", answer, "°");
     Ok(())
 }
 
@@ -373,7 +375,7 @@ fn lambert(i: &Inputs, w: &mut Work) -> Result<()> {
 
 fn isotropic_flux(i: &Inputs, w: &mut Work) -> Result<()> {
     let phi = steps::isotropic_flux(w, i.num("I"))?;
-    w.answer("Φ", Value::Number(phi), "lm");
+    w.answer("flux", "Φ", Value::Number(phi), "lm");
     Ok(())
 }
 
@@ -438,7 +440,7 @@ fn hemicube_sum(i: &Inputs, w: &mut Work) -> Result<()> {
         });
     }
     let s = steps::hemicube_sum(w, n as usize)?;
-    w.answer("Σ ΔF", Value::Number(s), "");
-    w.answer("Σ ΔF − 1", Value::Number(s - 1.0), "");
+    w.answer("sum", "Σ ΔF", Value::Number(s), "");
+    w.answer("sum_minus_one", "Σ ΔF − 1", Value::Number(s - 1.0), "");
     Ok(())
 }

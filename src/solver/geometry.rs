@@ -55,6 +55,7 @@ pub(crate) fn ex_6_17(i: &Inputs, w: &mut Work) -> Result<()> {
         ));
     }
     w.answer(
+        "general",
         &w.t("general", "geral"),
         Value::Text("t = −z_s/z_d, P = P_s + t d".into()),
         "",
@@ -110,6 +111,7 @@ pub(crate) fn ex_6_18(i: &Inputs, w: &mut Work) -> Result<()> {
             "O raio não encontra o plano do triângulo à frente da origem.",
         ));
         w.answer(
+            "meets",
             &w.t("meets", "intersecta"),
             Value::Text(w.t("no", "não")),
             "",
@@ -161,14 +163,16 @@ pub(crate) fn ex_6_18(i: &Inputs, w: &mut Work) -> Result<()> {
     );
     if inside {
         w.answer(
+            "meets",
             &w.t("meets", "intersecta"),
             Value::Text(w.t("yes", "sim")),
             "",
         );
-        w.answer("t", Value::Number(h.t), "");
-        w.answer("P", v3(h.point), "");
+        w.answer("t", "t", Value::Number(h.t), "");
+        w.answer("point", "P", v3(h.point), "");
     } else {
         w.answer(
+            "meets",
             &w.t("meets", "intersecta"),
             Value::Text(w.t(
                 "no: P is outside the triangle",
@@ -362,7 +366,7 @@ pub(crate) fn ex_6_21(i: &Inputs, w: &mut Work) -> Result<()> {
             "",
         ),
     );
-    w.answer(
+    w.answer("reason", 
         &w.t("reason", "razão"),
         Value::Text(w.t(
             "three values fix a unique linear function on the triangle, which every chain of linear interpolations reproduces; four generally do not",
@@ -371,6 +375,7 @@ pub(crate) fn ex_6_21(i: &Inputs, w: &mut Work) -> Result<()> {
         "",
     );
     w.answer(
+        "quadrilateral",
         &w.t(
             "quadrilateral: rows, columns",
             "quadrilátero: linhas, colunas",
@@ -379,6 +384,7 @@ pub(crate) fn ex_6_21(i: &Inputs, w: &mut Work) -> Result<()> {
         "",
     );
     w.answer(
+        "triangle",
         &w.t(
             "triangle: rows, columns, barycentric",
             "triângulo: linhas, colunas, baricêntrico",

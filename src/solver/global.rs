@@ -93,7 +93,7 @@ pub(crate) fn ex_6_15(i: &Inputs, w: &mut Work) -> Result<()> {
         )
 .value(Value::points([(w.t("top centre", "centro do topo"), vec![centre]), (w.t("top corner", "canto do topo"), vec![corner]), (w.t("side, bottom cell", "lateral, célula inferior"), vec![side])]), ""));
     steps::hemicube_sum(w, n)?;
-    w.answer("F_ij", Value::Number(f), "");
+    w.answer("form_factor", "F_ij", Value::Number(f), "");
     Ok(())
 }
 
@@ -228,12 +228,13 @@ pub(crate) fn ex_6_22(i: &Inputs, w: &mut Work) -> Result<()> {
 .math("W_L P_L V_L X", r"W_L\,P_L\,V_L\,X")
 .value(Value::Vector(direct.to_array().to_vec()), ""));
     w.answer(
+        "relation",
         &w.t("relation", "relação"),
         Value::Text("p_M = W_L P_L V_L V_E⁻¹ P_E⁻¹ W_E⁻¹ p_I (÷ w)".into()),
         "",
     );
-    w.answer("M", Value::matrix4(m), "");
-    w.answer("p_I", Value::Vector(pi.to_array().to_vec()), "");
-    w.answer("p_M", Value::Vector(pm.to_array().to_vec()), "");
+    w.answer("matrix", "M", Value::matrix4(m), "");
+    w.answer("p_image", "p_I", Value::Vector(pi.to_array().to_vec()), "");
+    w.answer("p_map", "p_M", Value::Vector(pm.to_array().to_vec()), "");
     Ok(())
 }

@@ -31,7 +31,7 @@ pub(crate) fn ex_6_1(i: &Inputs, w: &mut Work) -> Result<()> {
         .value(Value::Number(photometry::SPHERE_SOLID_ANGLE), "sr"),
     );
     let phi = steps::isotropic_flux(w, intensity)?;
-    w.answer("Φ", Value::Number(phi), "lm");
+    w.answer("flux", "Φ", Value::Number(phi), "lm");
     Ok(())
 }
 
@@ -48,7 +48,7 @@ pub(crate) fn ex_6_2(i: &Inputs, w: &mut Work) -> Result<()> {
         "628 lm is 200π lm to three digits, so the intended answer is 50 cd; 49.97 cd is the exact quotient.",
         "628 lm é 200π lm com três dígitos, logo a resposta pretendida é 50 cd; 49,97 cd é o quociente exato.",
     ));
-    w.answer("I", Value::Number(intensity), "cd");
+    w.answer("intensity", "I", Value::Number(intensity), "cd");
     Ok(())
 }
 
@@ -65,7 +65,7 @@ pub(crate) fn ex_6_3(i: &Inputs, w: &mut Work) -> Result<()> {
         "A hemisphere is the cone of half-angle 90°: ω = 2π sr, half of the sphere's 4π sr.",
         "Uma semiesfera é o cone de semiângulo 90°: ω = 2π sr, metade dos 4π sr da esfera.",
     ));
-    w.answer("ω", Value::Number(omega), "sr");
+    w.answer("solid_angle", "ω", Value::Number(omega), "sr");
     Ok(())
 }
 
@@ -88,7 +88,7 @@ pub(crate) fn ex_6_4(i: &Inputs, w: &mut Work) -> Result<()> {
         .with(format!("299792458 / {}", w.num(n)))
         .value(Value::Number(exact), "m/s"),
     );
-    w.answer("v", Value::Number(v), "m/s");
+    w.answer("speed", "v", Value::Number(v), "m/s");
     Ok(())
 }
 
@@ -216,8 +216,14 @@ pub(crate) fn ex_6_5(i: &Inputs, w: &mut Work) -> Result<()> {
             "Por faces paralelas o raio sai com o ângulo com que entrou, qualquer que seja o vidro: n_out sin θ = n_glass sin θₜ = n_out sin θ_e.",
         ));
     }
-    w.answer(&format!("θ_e (n = {})", w.num(i.num("n_air"))), air, "°");
     w.answer(
+        "emergence_air",
+        &format!("θ_e (n = {})", w.num(i.num("n_air"))),
+        air,
+        "°",
+    );
+    w.answer(
+        "emergence_medium",
         &format!("θ_e (n = {})", w.num(i.num("n_medium"))),
         medium,
         "°",
@@ -260,7 +266,7 @@ pub(crate) fn ex_6_6(i: &Inputs, w: &mut Work) -> Result<()> {
         .value(Value::Number(optics::relative_index(theta_i, tt)?), ""),
     );
     let n21 = optics::relative_index(theta_i, tt)?;
-    w.answer("n₂₁", Value::Number(n21), "");
+    w.answer("relative_index", "n₂₁", Value::Number(n21), "");
     Ok(())
 }
 
@@ -333,14 +339,30 @@ pub(crate) fn ex_6_7(i: &Inputs, w: &mut Work) -> Result<()> {
         "a superfície menos polida (mais rugosa)",
     );
     w.answer(
+        "larger_absorption",
         &w.t("larger absorption", "maior absorção"),
         Value::Text(rougher.clone()),
         "",
     );
-    w.answer(&w.t("emits more", "emite mais"), Value::Text(rougher), "");
+    w.answer(
+        "emits_more",
+        &w.t("emits more", "emite mais"),
+        Value::Text(rougher),
+        "",
+    );
     let (polished, rough_label) = absorption_labels(w);
-    w.answer(&polished, Value::Number(1.0 - r0), "");
-    w.answer(&rough_label, Value::Number(1.0 - rough), "");
+    w.answer(
+        "absorptance_polished",
+        &polished,
+        Value::Number(1.0 - r0),
+        "",
+    );
+    w.answer(
+        "absorptance_rough",
+        &rough_label,
+        Value::Number(1.0 - rough),
+        "",
+    );
     Ok(())
 }
 
@@ -400,11 +422,13 @@ pub(crate) fn ex_6_8(i: &Inputs, w: &mut Work) -> Result<()> {
         "A outra raiz da quadrática, x = D√I₁/(√I₁ − √I₂), fica fora do segmento: lá as duas fontes iluminam a mesma face, então não responde à pergunta.",
     ));
     w.answer(
+        "distance_1",
         &w.t("distance from source 1", "distância à fonte 1"),
         Value::Number(x),
         "m",
     );
     w.answer(
+        "distance_2",
         &w.t("distance from source 2", "distância à fonte 2"),
         Value::Number(d - x),
         "m",
@@ -470,8 +494,9 @@ pub(crate) fn ex_6_9(i: &Inputs, w: &mut Work) -> Result<()> {
 .math("s = 2 √(r² − h² − offset²)", r"s = 2\sqrt{r^2 - h^2 - \mathrm{offset}^2}")
 .with(format!("2 √({}² − {}² − {}²)", w.num(r), w.num(h), w.num(offset)))
 .value(Value::Number(s), "m"));
-    w.answer("r", Value::Number(r), "m");
+    w.answer("radius", "r", Value::Number(r), "m");
     w.answer(
+        "lamp_separation",
         &w.t("distance between the lamps", "distância entre as lâmpadas"),
         Value::Number(s),
         "m",
@@ -503,6 +528,7 @@ pub(crate) fn ex_6_16(i: &Inputs, w: &mut Work) -> Result<()> {
         .value(Value::Number(intensity), "cd"),
     );
     w.answer(
+        "intensity",
         &format!("I {}", w.vector(&dir.to_array())),
         Value::Number(intensity),
         "cd",

@@ -44,8 +44,14 @@ pub(crate) fn ex_6_10(i: &Inputs, w: &mut Work) -> Result<()> {
     w.push(Step::new(w.t("Same angle with N (N·R = N·L), unit length, and in the plane of N and L ((N × L)·R = 0):", "Mesmo ângulo com N (N·R = N·L), comprimento unitário, e no plano de N e L ((N × L)·R = 0):"))
 .math("(N·R, N·L, |R|, (N × L)·R)", r"(N\cdot R,\ N\cdot L,\ |R|,\ (N\times L)\cdot R)")
 .value(Value::points([("N·R", vec![n.dot(r)]), ("N·L", vec![n.dot(l)]), ("|R|", vec![r.length()]), ("(N × L)·R", vec![n.cross(l).dot(r)])]), ""));
-    w.answer("R", Value::Text("2N(N·L) − L".into()), "");
     w.answer(
+        "reflection_formula",
+        "R",
+        Value::Text("2N(N·L) − L".into()),
+        "",
+    );
+    w.answer(
+        "reflection",
         &w.t("R for the given N, L", "R para os N, L dados"),
         v3(r),
         "",
@@ -216,6 +222,7 @@ fn phong_cases(i: &Inputs, w: &mut Work, attenuation: Option<(f64, f64)>) -> Res
             .value(Value::Number(res.total), ""),
         );
         w.answer(
+            &format!("case_{}", k + 1),
             &format!("{} {}", w.t("case", "caso"), k + 1),
             Value::Number(res.total),
             "",
@@ -343,11 +350,13 @@ pub(crate) fn ex_6_13(i: &Inputs, w: &mut Work) -> Result<()> {
         "Fora do plano, o ângulo entre R e V e o ângulo entre N e H são medidos em planos diferentes, e a igualdade falha; vale só aproximadamente para ângulos pequenos.",
     ));
     w.answer(
+        "coplanar",
         &w.t("coplanar", "coplanares"),
         Value::Text(w.t("α = 2β", "α = 2β")),
         "",
     );
     w.answer(
+        "not_coplanar",
         &w.t("not coplanar", "não coplanares"),
         Value::Text(w.t(
             "not in general (counter-example above)",
@@ -356,6 +365,7 @@ pub(crate) fn ex_6_13(i: &Inputs, w: &mut Work) -> Result<()> {
         "",
     );
     w.answer(
+        "angles_not_coplanar",
         &w.t("α, 2β (not coplanar)", "α, 2β (não coplanares)"),
         Value::points([
             ("α", vec![a2.to_degrees()]),
@@ -432,7 +442,7 @@ pub(crate) fn ex_6_14(i: &Inputs, w: &mut Work) -> Result<()> {
         "When the light or the viewer is near, L or V changes from point to point and H must be recomputed too (an addition and a normalisation, with a square root): the advantage is lost.",
         "Quando a fonte ou o observador está próximo, L ou V muda de ponto a ponto e H também precisa ser recalculado (uma soma e uma normalização, com raiz quadrada): a vantagem se perde.",
     ));
-    w.answer(
+    w.answer("reason", 
         &w.t("reason", "razão"),
         Value::Text(w.t(
             "with L and V constant, H is computed once and each point needs only N·H, while Eq. 6.3 rebuilds R = 2N(N·L) − L at every point",
@@ -441,6 +451,7 @@ pub(crate) fn ex_6_14(i: &Inputs, w: &mut Work) -> Result<()> {
         "",
     );
     w.answer(
+        "operations_saved",
         &w.t("operations saved", "operações economizadas"),
         Value::Number(saved),
         "",

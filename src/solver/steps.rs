@@ -179,10 +179,10 @@ pub(crate) fn fresnel(w: &mut Work, n1: f64, n2: f64, t: f64) -> Result<()> {
             "",
         ),
     );
-    w.answer("R", Value::Number(f.reflectance), "");
-    w.answer("T", Value::Number(f.transmittance), "");
-    w.answer("R_s", Value::Number(f.reflectance_s), "");
-    w.answer("R_p", Value::Number(f.reflectance_p), "");
+    w.answer("reflectance", "R", Value::Number(f.reflectance), "");
+    w.answer("transmittance", "T", Value::Number(f.transmittance), "");
+    w.answer("reflectance_s", "R_s", Value::Number(f.reflectance_s), "");
+    w.answer("reflectance_p", "R_p", Value::Number(f.reflectance_p), "");
     Ok(())
 }
 
@@ -198,7 +198,7 @@ pub(crate) fn brewster(w: &mut Work, n1: f64, n2: f64) -> Result<()> {
         .with(format!("atan({}/{})", w.num(n2), w.num(n1)))
         .value(Value::Number(b.to_degrees()), "°"),
     );
-    w.answer("θ_B", Value::Number(b.to_degrees()), "°");
+    w.answer("brewster_angle", "θ_B", Value::Number(b.to_degrees()), "°");
     Ok(())
 }
 
@@ -217,7 +217,7 @@ pub(crate) fn lambert(w: &mut Work, intensity: f64, t: f64, r: f64) -> Result<()
             ))
             .value(Value::Number(e), "lux"),
     );
-    w.answer("E", Value::Number(e), "lux");
+    w.answer("illuminance", "E", Value::Number(e), "lux");
     Ok(())
 }
 
@@ -287,9 +287,9 @@ pub(crate) fn plane(w: &mut Work, ray: &Ray, p0: DVec3, n: DVec3) -> Result<()> 
                     .with(format!("{} · {}", w.vec3(h.point - p0), w.vec3(n)))
                     .value(Value::Number((h.point - p0).dot(n)), ""),
             );
-            w.answer(&meets, Value::Text(w.t("yes", "sim")), "");
-            w.answer("t", Value::Number(h.t), "");
-            w.answer("P", v3(h.point), "");
+            w.answer("meets", &meets, Value::Text(w.t("yes", "sim")), "");
+            w.answer("t", "t", Value::Number(h.t), "");
+            w.answer("point", "P", v3(h.point), "");
         }
         PlaneIntersection::Behind { t } => {
             w.push(
@@ -305,7 +305,7 @@ pub(crate) fn plane(w: &mut Work, ray: &Ray, p0: DVec3, n: DVec3) -> Result<()> 
                 "no: the plane is behind the ray",
                 "não: o plano está atrás do raio",
             );
-            w.answer(&meets, Value::Text(no), "");
+            w.answer("meets", &meets, Value::Text(no), "");
         }
         PlaneIntersection::Parallel => {
             w.note(w.t(
@@ -316,7 +316,7 @@ pub(crate) fn plane(w: &mut Work, ray: &Ray, p0: DVec3, n: DVec3) -> Result<()> 
                 "no: the ray is parallel to the plane",
                 "não: o raio é paralelo ao plano",
             );
-            w.answer(&meets, Value::Text(no), "");
+            w.answer("meets", &meets, Value::Text(no), "");
         }
         PlaneIntersection::InPlane => {
             w.note(w.t(
@@ -324,7 +324,7 @@ pub(crate) fn plane(w: &mut Work, ray: &Ray, p0: DVec3, n: DVec3) -> Result<()> 
                 "n·d = 0 e P_s está no plano: todo o raio está nele.",
             ));
             let inside = w.t("the ray lies in the plane", "o raio está contido no plano");
-            w.answer(&meets, Value::Text(inside), "");
+            w.answer("meets", &meets, Value::Text(inside), "");
         }
     }
     Ok(())
@@ -379,7 +379,7 @@ pub(crate) fn sphere(w: &mut Work, sphere: &Sphere, ray: &Ray, method: SphereMet
             "no: the ray passes by the sphere",
             "não: o raio passa ao lado da esfera",
         );
-        w.answer(&w.t("meets", "intersecta"), Value::Text(no), "");
+        w.answer("meets", &w.t("meets", "intersecta"), Value::Text(no), "");
         return Ok(());
     };
     let text = match method {
@@ -437,13 +437,15 @@ pub(crate) fn sphere(w: &mut Work, sphere: &Sphere, ray: &Ray, method: SphereMet
     match sphere.intersect(ray, 0.0, method) {
         Some(h) => {
             w.answer(
+                "hit_ahead",
                 &w.t("hit ahead (t > 0)", "interseção à frente (t > 0)"),
                 v3(h.point),
                 "",
             );
-            w.answer("t", Value::Number(h.t), "");
+            w.answer("t", "t", Value::Number(h.t), "");
             if roots.near <= 0.0 {
                 w.answer(
+                    "other_point",
                     &w.t(
                         "other point of the line (behind, t < 0)",
                         "outro ponto da reta (atrás, t < 0)",
@@ -452,7 +454,12 @@ pub(crate) fn sphere(w: &mut Work, sphere: &Sphere, ray: &Ray, method: SphereMet
                     "",
                 );
             } else {
-                w.answer(&w.t("exit point", "ponto de saída"), v3(p_far), "");
+                w.answer(
+                    "exit_point",
+                    &w.t("exit point", "ponto de saída"),
+                    v3(p_far),
+                    "",
+                );
             }
         }
         None => {
@@ -460,7 +467,7 @@ pub(crate) fn sphere(w: &mut Work, sphere: &Sphere, ray: &Ray, method: SphereMet
                 "no: the sphere is behind the ray",
                 "não: a esfera está atrás do raio",
             );
-            w.answer(&w.t("meets", "intersecta"), Value::Text(no), "");
+            w.answer("meets", &w.t("meets", "intersecta"), Value::Text(no), "");
         }
     }
     Ok(())
@@ -594,10 +601,25 @@ pub(crate) fn local_model(
         ))
         .value(Value::Number(res.total), ""),
     );
-    w.answer("I", Value::Number(res.total), "");
-    w.answer(&w.t("ambient", "ambiente"), Value::Number(res.ambient), "");
-    w.answer(&w.t("diffuse", "difusa"), Value::Number(c.diffuse), "");
-    w.answer(&w.t("specular", "especular"), Value::Number(c.specular), "");
+    w.answer("intensity", "I", Value::Number(res.total), "");
+    w.answer(
+        "ambient",
+        &w.t("ambient", "ambiente"),
+        Value::Number(res.ambient),
+        "",
+    );
+    w.answer(
+        "diffuse",
+        &w.t("diffuse", "difusa"),
+        Value::Number(c.diffuse),
+        "",
+    );
+    w.answer(
+        "specular",
+        &w.t("specular", "especular"),
+        Value::Number(c.specular),
+        "",
+    );
     Ok(())
 }
 
@@ -627,11 +649,17 @@ pub(crate) fn quadric(w: &mut Work, quadric: &Quadric, ray: &Ray) -> Result<()> 
 .value(Value::Vector(r.roots.clone()), ""));
     match quadric.intersect(ray, 0.0, f64::INFINITY, None) {
         Some(h) => {
-            w.answer("t", Value::Number(h.t), "");
-            w.answer("P", Value::Vector(h.point.to_array().to_vec()), "");
-            w.answer("N", Value::Vector(h.normal.to_array().to_vec()), "");
+            w.answer("t", "t", Value::Number(h.t), "");
+            w.answer("point", "P", Value::Vector(h.point.to_array().to_vec()), "");
+            w.answer(
+                "normal",
+                "N",
+                Value::Vector(h.normal.to_array().to_vec()),
+                "",
+            );
         }
         None => w.answer(
+            "hit",
             &w.t("hit", "interseção"),
             Value::Text(w.t("miss", "não intersecta")),
             "",

@@ -207,11 +207,13 @@ impl Scene {
         );
         let mut work = explanation.work;
         work.answer(
+            "pixel_colour",
             &work.t("pixel colour (linear RGB)", "cor do pixel (RGB linear)"),
             rgb(colour),
             "",
         );
         work.answer(
+            "rays",
             &work.t("rays cast", "raios lançados"),
             Value::Number(counts.total() as f64 + 1.0),
             "",
