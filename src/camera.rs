@@ -131,7 +131,7 @@ impl Camera {
         let in_camera = |e: Error| Error::invalid("camera", Texts::by(|l| e.message(l)));
         in_range("vfov", self.vfov, 1e-6, 180.0 - 1e-6, "degrees in (0, 180)")
             .map_err(in_camera)?;
-        crate::image::Image::new(self.width, self.height)
+        crate::image::Image::check_size(self.width, self.height)
             .map(|_| ())
             .map_err(in_camera)
     }

@@ -28,19 +28,34 @@ impl Image {
     /// # Ok::<(), luz::Error>(())
     /// ```
     pub fn new(width: usize, height: usize) -> Result<Self> {
+        let n = Self::check_size(width, height)?;
+        Ok(Self {
+            width,
+            height,
+            pixels: vec![[0.0; 3]; n],
+        })
+    }
+
+    /// The number of pixels of a `width` × `height` image, or the error [`Image::new`] gives
+    /// for that size, without allocating it.
+    ///
+    /// ```
+    /// use luz::image::Image;
+    /// assert_eq!(Image::check_size(640, 480)?, 307_200);
+    /// assert!(Image::check_size(0, 3).is_err());
+    /// assert!(Image::check_size(usize::MAX, 2).is_err());
+    /// # Ok::<(), luz::Error>(())
+    /// ```
+    pub fn check_size(width: usize, height: usize) -> Result<usize> {
         if width == 0 || height == 0 {
             return Err(Error::Domain {
                 name: "width × height",
-                value: (width * height) as f64,
+                value: width as f64 * height as f64,
                 expected: "at least 1 × 1 pixels",
             });
         }
         match width.checked_mul(height) {
-            Some(n) if n <= MAX_PIXELS => Ok(Self {
-                width,
-                height,
-                pixels: vec![[0.0; 3]; n],
-            }),
+            Some(n) if n <= MAX_PIXELS => Ok(n),
             _ => Err(Error::Domain {
                 name: "width × height",
                 value: width as f64 * height as f64,

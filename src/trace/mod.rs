@@ -566,7 +566,7 @@ impl Scene {
         row_done: &(dyn Fn(usize) + Sync),
         exposure: f64,
     ) -> Result<(Vec<u8>, RayCounts)> {
-        Image::new(self.camera.width, self.camera.height)?; // the size check
+        Image::check_size(self.camera.width, self.camera.height)?;
         let map = crate::image::ToneMap::new(exposure);
         let (rows, total) = self.rows(&self.all_rows(), opts, row_done, |row| {
             map.apply_pixels(row)
@@ -599,7 +599,7 @@ impl Scene {
         opts: &RenderOptions,
         exposure: f64,
     ) -> Result<Vec<Vec<u8>>> {
-        Image::new(self.camera.width, self.camera.height)?; // the size check
+        Image::check_size(self.camera.width, self.camera.height)?;
         if let Some(&y) = ys.iter().find(|&&y| y >= self.camera.height) {
             return Err(crate::error::Error::Domain {
                 name: "row",
