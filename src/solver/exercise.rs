@@ -51,6 +51,108 @@ pub struct Given {
     /// Whether the statement leaves it out and the solver assumes it.
     #[serde(default)]
     pub assumed: bool,
+    /// How `luz quiz` draws it for a variant; a given without one keeps its value.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub draw: Option<Draw>,
+}
+
+/// The values a quiz may draw for a given, in its unit: min, min + step, …, up to max, each
+/// equally likely (every number of a list drawn alike, independently). The range is what keeps
+/// the problem meaningful; what a draw must also satisfy is the exercise's [`Condition`]s.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Draw {
+    /// The smallest value.
+    pub min: f64,
+    /// The largest value.
+    pub max: f64,
+    /// The spacing of the values (> 0), which also fixes their decimals.
+    pub step: f64,
+}
+
+impl Draw {
+    /// The most values a range may hold.
+    pub const MAX_VALUES: f64 = 1e6;
+
+    /// How many values the range holds, ⌊(max − min)/step⌋ + 1 (with a 10⁻⁹ step of slack
+    /// for rounding).
+    ///
+    /// ```
+    /// use luz::solver::exercise::Draw;
+    /// assert_eq!(Draw { min: 0.1, max: 0.9, step: 0.1 }.count(), 9);
+    /// ```
+    #[must_use]
+    pub fn count(&self) -> u64 {
+        ((self.max - self.min) / self.step + 1e-9).floor() as u64 + 1
+    }
+
+    /// The k-th value, min + k·step, rounded to the step's decimals (so 0.1 + 2·0.1 is 0.3).
+    ///
+    /// ```
+    /// use luz::solver::exercise::Draw;
+    /// let d = Draw { min: 0.1, max: 0.9, step: 0.1 };
+    /// assert_eq!(d.value(2), 0.3);
+    /// assert_eq!(Draw { min: 10.0, max: 500.0, step: 10.0 }.value(3), 40.0);
+    /// ```
+    #[must_use]
+    pub fn value(&self, k: u64) -> f64 {
+        let x = self.min + k as f64 * self.step;
+        let decimals = (0..=12)
+            .find(|&d| {
+                let scaled = self.step * 10f64.powi(d);
+                (scaled - scaled.round()).abs() < 1e-9 * scaled.max(1.0)
+            })
+            .unwrap_or(12);
+        let p = 10f64.powi(decimals);
+        (x * p).round() / p
+    }
+
+    /// `Ok` for finite min ≤ max, a step > 0 and at most [`Draw::MAX_VALUES`] values.
+    fn check(&self, location: &Texts) -> Result<()> {
+        let ok = [self.min, self.max, self.step]
+            .iter()
+            .all(|x| x.is_finite())
+            && self.step > 0.0
+            && self.min <= self.max
+            && (self.max - self.min) / self.step < Self::MAX_VALUES;
+        if ok {
+            return Ok(());
+        }
+        Err(Error::invalid(
+            location.clone(),
+            Texts::by(|l| {
+                format!(
+                    "{} min {}, max {}, step {}",
+                    l.pick(
+                        "needs finite min ≤ max, a step > 0 and at most 1000000 values; it has",
+                        "precisa de min ≤ max finitos, passo > 0 e no máximo 1000000 valores; tem"
+                    ),
+                    l.num(self.min),
+                    l.num(self.max),
+                    l.num(self.step)
+                )
+            }),
+        ))
+    }
+}
+
+/// What a drawn variant's solution must satisfy to be kept (the ray still meets the plane, the
+/// lamps are apart…): its answer `answer` is present and numeric, with every number in
+/// [min, max] where they are given. A draw that fails is drawn again. Conditions read only
+/// numbers, so they hold or fail alike in every language.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Condition {
+    /// The answer's key ([`crate::report::Answer::key`]).
+    pub answer: String,
+    /// The least each of its numbers may be.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub min: Option<f64>,
+    /// The greatest each of its numbers may be.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max: Option<f64>,
+    /// What the condition keeps, for reports (`the ray meets the plane`).
+    pub meaning: Texts,
 }
 
 /// An exercise as its file describes it.
@@ -69,6 +171,9 @@ pub struct Exercise {
     pub givens: Vec<Given>,
     /// What is asked.
     pub asked: Texts,
+    /// What a drawn variant must satisfy (see [`Draw`] for the givens' ranges).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub conditions: Vec<Condition>,
 }
 
 /// The kind of value a solver expects for a given.
@@ -219,6 +324,28 @@ impl Exercise {
                 }
             };
             check_value(&self.id, g, s.kind)?;
+            if let Some(d) = &g.draw {
+                let location = Texts::by(|l| {
+                    format!(
+                        "{}, {}",
+                        given_location(&self.id, &g.name).get(l),
+                        l.pick("draw", "sorteio")
+                    )
+                });
+                if matches!(g.value, GivenValue::Text(_)) {
+                    return Err(Error::invalid(
+                        location,
+                        Texts::by(|l| {
+                            l.pick(
+                                "is for numbers; this given is a choice of words",
+                                "é para números; este dado é uma escolha de palavras",
+                            )
+                            .into()
+                        }),
+                    ));
+                }
+                d.check(&location)?;
+            }
         }
         Ok(())
     }
