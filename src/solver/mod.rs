@@ -24,6 +24,7 @@
 
 pub mod calc;
 pub mod exercise;
+pub mod mistakes;
 
 mod geometry;
 mod global;
@@ -118,10 +119,29 @@ fn entry(id: &str) -> Result<&'static Entry> {
 /// # Ok::<(), luz::Error>(())
 /// ```
 pub fn builtin(id: &str) -> Result<Exercise> {
-    let e = entry(id)?;
-    let ex = Exercise::from_json(e.file)?;
-    ex.check(e.specs)?;
-    Ok(ex)
+    chapter(entry(id)?).cloned()
+}
+
+/// The built-in exercise of an entry, parsed and checked once per process (a quiz solves
+/// thousands of variants, and each solve compares with the chapter's givens).
+fn chapter(e: &Entry) -> Result<&'static Exercise> {
+    type Parsed = Vec<(&'static str, Result<Exercise>)>;
+    static PARSED: std::sync::OnceLock<Parsed> = std::sync::OnceLock::new();
+    let all = PARSED.get_or_init(|| {
+        ENTRIES
+            .iter()
+            .map(|e| {
+                let ex = Exercise::from_json(e.file).and_then(|ex| ex.check(e.specs).map(|()| ex));
+                (e.id, ex)
+            })
+            .collect()
+    });
+    match all.iter().find(|(id, _)| *id == e.id) {
+        Some((_, parsed)) => parsed.as_ref().map_err(Clone::clone),
+        None => Err(entry(e.id).err().unwrap_or_else(|| {
+            Error::invalid(e.id, "is an entry but was not parsed") // every entry is parsed above
+        })),
+    }
 }
 
 /// Solves an exercise (built-in or read from a file) in `lang`. Errors: an id with no solver,
@@ -137,8 +157,8 @@ pub fn builtin(id: &str) -> Result<Exercise> {
 pub fn solve(exercise: &Exercise, lang: Lang) -> Result<Solution> {
     let e = entry(&exercise.id)?;
     // The solver computes in the built-in exercise's units: convert a file's givens to them.
-    let chapter = Exercise::from_json(e.file)?;
-    let exercise = exercise.in_units_of(&chapter)?;
+    let chapter = chapter(e)?;
+    let exercise = exercise.in_units_of(chapter)?;
     let mut s = run(&exercise, e.specs, e.solve, lang)?;
     // The givens changed from the chapter's: marked with its value, and in the statement.
     let mut changed = Vec::new();
@@ -148,8 +168,32 @@ pub fn solve(exercise: &Exercise, lang: Lang) -> Result<Solution> {
             changed.push(g.name.as_str());
         }
     }
-    s.statement = statement(&exercise, &changed, lang);
+    s.statement = statement(&exercise, &changed, lang, false);
     Ok(s)
+}
+
+/// The statement as a quiz gives it, complete on its own: [`solve`]'s statement (the changed
+/// givens in it, or in a closing sentence) followed by the values of the givens the chapter
+/// leaves out and the solver assumes (a worked example's ray, the coefficients of "broad
+/// highlights"), which a student cannot otherwise know.
+///
+/// ```
+/// use luz::report::Lang;
+/// let e = luz::solver::builtin("6.18")?;
+/// let s = luz::solver::complete_statement(&e, Lang::En)?;
+/// assert!(s.contains("Take A = (0, 0, 0)"), "{s}");
+/// # Ok::<(), luz::Error>(())
+/// ```
+pub fn complete_statement(exercise: &Exercise, lang: Lang) -> Result<String> {
+    let chapter = chapter(entry(&exercise.id)?)?;
+    let exercise = exercise.in_units_of(chapter)?;
+    let changed: Vec<&str> = exercise
+        .givens
+        .iter()
+        .filter(|g| chapter.given(&g.name).is_some_and(|c| c.value != g.value))
+        .map(|g| g.name.as_str())
+        .collect();
+    Ok(statement(&exercise, &changed, lang, true))
 }
 
 /// The statement with its placeholders filled: `{NAME|text}` is the chapter's `text` while the
@@ -167,7 +211,7 @@ pub fn solve(exercise: &Exercise, lang: Lang) -> Result<Solution> {
 /// assert!(s.statement.contains("are 10 m apart"), "{}", s.statement);
 /// # Ok::<(), luz::Error>(())
 /// ```
-fn statement(exercise: &Exercise, changed: &[&str], lang: Lang) -> String {
+fn statement(exercise: &Exercise, changed: &[&str], lang: Lang, assumed_too: bool) -> String {
     let template = exercise.statement.get(lang);
     let mut out = String::new();
     let mut mentioned = Vec::new();
@@ -205,6 +249,27 @@ fn statement(exercise: &Exercise, changed: &[&str], lang: Lang) -> String {
         out += &match lang {
             Lang::En => format!(" (In this variant: {}.)", unmentioned.join(", ")),
             Lang::Pt => format!(" (Nesta variante: {}.)", unmentioned.join("; ")),
+        };
+    }
+    let assumed: Vec<String> = exercise
+        .givens
+        .iter()
+        .filter(|g| {
+            assumed_too
+                && g.assumed
+                && !changed.contains(&g.name.as_str())
+                && !mentioned.contains(&g.name.as_str())
+        })
+        .map(|g| {
+            let v = given_value(&g.value);
+            let shown = crate::report::render::with_unit(v.inline(lang), &v, &g.unit);
+            format!("{} = {shown}", g.name)
+        })
+        .collect();
+    if !assumed.is_empty() {
+        out += &match lang {
+            Lang::En => format!(" Take {}.", assumed.join(", ")),
+            Lang::Pt => format!(" Considere {}.", assumed.join("; ")),
         };
     }
     out
