@@ -51,6 +51,52 @@ enum Command {
         #[command(flatten)]
         out: OutArgs,
     },
+    /// Draw per-student variants from a seed: an exam sheet and its matching key (LaTeX,
+    /// Markdown), a Moodle XML or GIFT quiz, or JSON; or a stress test of the draws.
+    Quiz {
+        /// The seed: the same seed gives the same variants, byte for byte, on every machine.
+        #[arg(long)]
+        seed: u64,
+        /// Variants of each exercise (one per student).
+        #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=10_000))]
+        variants: u32,
+        /// The exercises, comma-separated (default: all 22), in the order they are asked.
+        #[arg(long, value_delimiter = ',', value_name = "ID,ID,…")]
+        exercises: Vec<String>,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = cli::quiz::QuizFormat::Markdown)]
+        format: cli::quiz::QuizFormat,
+        /// The answer key of the same variants instead of the exam (latex, markdown).
+        #[arg(long)]
+        key: bool,
+        /// The worked solutions of the same variants instead of the exam (latex, markdown).
+        #[arg(long)]
+        solutions: bool,
+        /// Draw N variants of each exercise and report each answer's range and every refused
+        /// (degenerate) draw, instead of a quiz.
+        #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=100_000))]
+        stress: Option<u32>,
+        /// The stress test's report as JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Check answers to an exercise: right within the tolerance, or which known mistake gives
+    /// them (exit code 1 if one is wrong). With no answers, list the answers' keys.
+    Check {
+        /// The exercise (6.1 … 6.22).
+        id: String,
+        /// Answers as KEY=VALUE (t=1.5, point=1,2,3; in Portuguese t=1,5 and point=0,5; 1; 2).
+        answers: Vec<String>,
+        /// The quiz's seed, to check a drawn variant (with --variant).
+        #[arg(long, requires = "variant")]
+        seed: Option<u64>,
+        /// The variant's number, from 1 (with --seed).
+        #[arg(long, requires = "seed", value_parser = clap::value_parser!(u32).range(1..=10_000))]
+        variant: Option<u32>,
+        /// Change a given, as for `luz solve`.
+        #[arg(long = "set", value_name = "NAME=VALUE")]
+        sets: Vec<String>,
+    },
     /// Evaluate one library formula with its steps (`luz calc --list` shows them).
     Calc {
         /// The formula (snell, fresnel, critical-angle, brewster, lambert-illuminance, …).
@@ -336,6 +382,35 @@ fn main() -> ExitCode {
             out,
         } => cli::solver::solve_cmd(&ids, all, file.as_deref(), &sets, out.format(), lang),
         Command::Key { sets, out } => cli::solver::key(&sets, out.format(), lang),
+        Command::Quiz {
+            seed,
+            variants,
+            exercises,
+            format,
+            key,
+            solutions,
+            stress,
+            json,
+        } => cli::quiz::quiz(
+            &cli::quiz::QuizArgs {
+                seed,
+                variants,
+                exercises,
+                format,
+                key,
+                solutions,
+                stress,
+                json,
+            },
+            lang,
+        ),
+        Command::Check {
+            id,
+            answers,
+            seed,
+            variant,
+            sets,
+        } => cli::quiz::check_cmd(&id, &answers, &sets, seed.zip(variant), lang),
         Command::Calc {
             formula,
             args,
@@ -521,6 +596,9 @@ fn main() -> ExitCode {
                         }
                     };
                     eprintln!("luz: {message}");
+                    ExitCode::from(1)
+                }
+                _ if cli::quiz::WRONG_ANSWER.load(std::sync::atomic::Ordering::Relaxed) => {
                     ExitCode::from(1)
                 }
                 _ => ExitCode::SUCCESS,

@@ -763,3 +763,139 @@ fn set_names_the_exercise_among_several_and_works_in_the_key() {
     );
     fails_pt(&["key", "--set", "6.8:D"], "esperado NOME=VALOR");
 }
+
+#[test]
+fn quiz_gives_the_same_bytes_for_a_seed_and_names_it() {
+    let args = [
+        "quiz",
+        "--seed",
+        "2027",
+        "--variants",
+        "2",
+        "--format",
+        "moodle",
+    ];
+    let a = stdout(&args);
+    assert_eq!(a, stdout(&args));
+    assert!(a.contains("seed 2027, variant 2"));
+    let exam = stdout(&[
+        "quiz",
+        "--seed",
+        "2027",
+        "--variants",
+        "2",
+        "--format",
+        "latex",
+    ]);
+    let key = stdout(&[
+        "quiz",
+        "--seed",
+        "2027",
+        "--variants",
+        "2",
+        "--format",
+        "latex",
+        "--key",
+    ]);
+    assert!(exam.contains(r"\section*{Variant 2 (seed 2027)}"));
+    assert!(key.contains(r"\section*{Variant 2 (seed 2027)}") && key.contains(r"\pm"));
+    // The exam and its key state the same variants.
+    let statement = |doc: &str| -> Vec<String> {
+        doc.lines()
+            .filter(|l| l.starts_with("Two sources of constant intensity"))
+            .map(String::from)
+            .collect()
+    };
+    assert_eq!(statement(&exam), statement(&key));
+    assert_eq!(statement(&exam).len(), 2);
+}
+
+#[test]
+fn quiz_refuses_what_it_cannot_do_naming_the_flag() {
+    fails(
+        &["quiz", "--seed", "1", "--format", "moodle", "--key"],
+        "--key",
+    );
+    fails(&["quiz", "--seed", "1", "--exercises", "6.8,6.99"], "6.99");
+    fails(&["quiz", "--seed", "1", "--exercises", "6.8,6.8"], "twice");
+    fails(&["quiz", "--seed", "1", "--variants", "0"], "--variants");
+    fails(&["quiz", "--variants", "2"], "--seed");
+    fails(
+        &["quiz", "--seed", "1", "--stress", "5", "--key"],
+        "--stress",
+    );
+}
+
+#[test]
+fn quiz_stress_reports_ranges_and_refused_draws() {
+    let out = stdout(&[
+        "quiz",
+        "--seed",
+        "3",
+        "--stress",
+        "50",
+        "--exercises",
+        "6.17",
+    ]);
+    assert!(out.contains("Exercise 6.17: 50 variants kept"), "{out}");
+    assert!(out.contains("fails: the ray meets the plane"), "{out}");
+    let pt = stdout(&[
+        "--lang",
+        "pt",
+        "quiz",
+        "--seed",
+        "3",
+        "--stress",
+        "50",
+        "--exercises",
+        "6.8",
+    ]);
+    assert!(
+        pt.contains("variantes mantidas") && pt.contains(','),
+        "{pt}"
+    );
+}
+
+#[test]
+fn check_says_right_or_which_mistake_an_answer_is() {
+    let wrong = luz().args(["check", "6.19", "t=-1"]).assert().code(1);
+    let text = String::from_utf8(wrong.get_output().stdout.clone()).unwrap();
+    assert!(
+        text.contains("wrong") && text.contains("sign error"),
+        "{text}"
+    );
+    let right = stdout(&["check", "6.19", "t=1", "point=-1,1,1", "meets=yes"]);
+    assert_eq!(right.matches("right").count(), 3, "{right}");
+    fails(&["check", "6.19", "T=1"], "meets, t, point");
+    fails(&["check", "6.19", "t"], "KEY=VALUE");
+    let keys = stdout(&["check", "6.8"]);
+    assert!(
+        keys.contains("distance_1") && keys.contains("in m"),
+        "{keys}"
+    );
+    let pt = stdout(&["--lang", "pt", "check", "6.8", "distance_1=4,0"]);
+    assert!(pt.contains("certo"), "{pt}");
+}
+
+#[test]
+fn check_reads_a_quiz_variant_from_its_seed() {
+    let json = stdout(&[
+        "quiz",
+        "--seed",
+        "9",
+        "--variants",
+        "2",
+        "--exercises",
+        "6.8",
+        "--format",
+        "json",
+    ]);
+    let q: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let d1 = q[1]["solution"]["answers"][0]["value"].as_f64().unwrap();
+    assert_eq!(q[1]["number"], 2);
+    let arg = format!("distance_1={d1}");
+    stdout(&["check", "6.8", "--seed", "9", "--variant", "2", &arg]);
+    // Against the chapter's numbers the same answer is wrong.
+    luz().args(["check", "6.8", &arg]).assert().code(1);
+    fails(&["check", "6.8", "--seed", "9", &arg], "--variant");
+}

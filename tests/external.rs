@@ -1,5 +1,5 @@
-//! Checks that need tools outside Rust: pdflatex and pdffonts (TeX Live, poppler), pandoc and
-//! mdBook. They are `#[ignore]`d so that `cargo test` needs only Rust; `.ci/run` installs the
+//! Checks that need tools outside Rust: pdflatex and pdffonts (TeX Live, poppler), pandoc,
+//! mdBook, Chromium, and Node with the gift-pegjs parser. They are `#[ignore]`d so that `cargo test` needs only Rust; `.ci/run` installs the
 //! tools (pinned Debian packages, and mdBook from crates.io) and runs them with
 //! `cargo test --test external -- --ignored`. A missing tool fails the test: none of them
 //! passes by skipping.
@@ -403,5 +403,71 @@ fn the_book_works_in_a_browser() {
             "{}",
             png.display()
         );
+    }
+}
+
+#[test]
+#[ignore = "needs Node and gift-pegjs (LUZ_GIFT_PEGJS); run by .ci/run"]
+fn gift_is_accepted_by_an_independent_parser() {
+    use luz::quiz::{gift::gift, graded_numbers, variants};
+    let parser = std::env::var("LUZ_GIFT_PEGJS")
+        .expect("LUZ_GIFT_PEGJS: the path of gift-pegjs's pegjs-gift.js (.ci/run fetches it)");
+    let dir = scratch("gift");
+    // The parser's view of each question: its type, title, and its answers' numbers,
+    // tolerances and weights, one JSON line per question.
+    let script = r#"
+const fs = require('fs');
+const parse = require(process.argv[2]).parse;
+for (const q of parse(fs.readFileSync(process.argv[3], 'utf8'))) {
+  const choices = (q.choices || []).map(c => [c.text.number, c.text.range, c.weight]);
+  console.log(JSON.stringify({type: q.type, title: q.title || null, choices}));
+}
+"#;
+    std::fs::write(dir.join("read.js"), script).unwrap();
+    for lang in [Lang::En, Lang::Pt] {
+        let q = variants(2027, 2, &luz::solver::ids(), lang).unwrap();
+        let file = dir.join(format!("quiz-{lang:?}.gift"));
+        std::fs::write(&file, gift(&q, lang)).unwrap();
+        let out = run(&dir, "node", &["read.js", &parser, file.to_str().unwrap()]);
+        let parsed: Vec<serde_json::Value> = out
+            .lines()
+            .map(|l| serde_json::from_str(l).unwrap())
+            .collect();
+        let categories = parsed.iter().filter(|p| p["type"] == "Category").count();
+        assert_eq!(categories, 22);
+        // One numerical question per graded number, right answer first, in order.
+        let expected: Vec<f64> = q
+            .iter()
+            .flat_map(|v| {
+                v.solution
+                    .answers
+                    .iter()
+                    .filter(|a| a.tolerance.is_some())
+                    .flat_map(|a| graded_numbers(&a.value).into_iter().map(|(_, x)| x))
+                    .collect::<Vec<_>>()
+            })
+            .collect();
+        let numerical: Vec<&serde_json::Value> =
+            parsed.iter().filter(|p| p["type"] == "Numerical").collect();
+        assert_eq!(numerical.len(), expected.len(), "{lang:?}");
+        for (p, x) in numerical.iter().zip(&expected) {
+            let first = &p["choices"][0];
+            let (number, range) = (first[0].as_f64().unwrap(), first[1].as_f64().unwrap());
+            assert_eq!(first[2].as_f64(), Some(100.0));
+            assert!(range > 0.0);
+            assert!(
+                (number - x).abs() <= 1e-5 * x.abs().max(1e-3),
+                "{}: {number} against {x}",
+                p["title"]
+            );
+            for wrong in p["choices"].as_array().unwrap().iter().skip(1) {
+                assert_eq!(wrong[2].as_f64(), Some(0.0));
+            }
+            let title = p["title"].as_str().unwrap();
+            assert!(
+                title.contains(lang.pick("seed 2027", "semente 2027")),
+                "{title}"
+            );
+        }
     }
 }

@@ -2,6 +2,7 @@
 //! formats what it returns; it computes nothing itself.
 
 pub mod output;
+pub mod quiz;
 pub mod solver;
 pub mod radiosity;
 pub mod study;

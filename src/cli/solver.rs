@@ -88,7 +88,11 @@ pub fn solve_cmd(
 
 /// Applies `--set` values: `NAME=VALUE` when there is one exercise, `ID:NAME=VALUE` (as
 /// `6.8:D=10`) for one of several. Errors name the `--set` and what is expected.
-fn apply_sets(exercises: &mut [Exercise], sets: &[String], lang: Lang) -> Result<(), Failure> {
+pub(crate) fn apply_sets(
+    exercises: &mut [Exercise],
+    sets: &[String],
+    lang: Lang,
+) -> Result<(), Failure> {
     for s in sets {
         let (target, assignment) = match s.split_once(':') {
             Some((id, rest)) if !id.contains('=') => (Some(id.trim()), rest),

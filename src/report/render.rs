@@ -123,7 +123,7 @@ pub fn render(
     })
 }
 
-fn check_finite(s: &Solution) -> crate::Result<()> {
+pub(crate) fn check_finite(s: &Solution) -> crate::Result<()> {
     // The given most likely to blame: the largest in magnitude (a non-finite result comes from
     // an overflow), named with its value as the user wrote it.
     let suspect = s
@@ -342,7 +342,7 @@ fn split_commands(text: &str) -> Vec<(bool, &str)> {
 }
 
 /// Text for Markdown: commands in code spans.
-fn md_text(text: &str) -> String {
+pub(crate) fn md_text(text: &str) -> String {
     split_commands(text)
         .into_iter()
         .map(|(cmd, p)| if cmd { format!("`{p}`") } else { p.to_string() })
@@ -463,7 +463,7 @@ fn md_value(v: &Value, unit: &str, lang: Lang, indent: &str, lead: &str) -> Stri
     }
 }
 
-fn markdown(s: &Solution, lang: Lang) -> String {
+pub(crate) fn markdown(s: &Solution, lang: Lang) -> String {
     let w = words(lang);
     let mut out = format!("# {}\n\n> {}\n", heading(s, lang), md_text(&s.statement));
     if !s.givens.is_empty() {
@@ -648,7 +648,7 @@ pub fn latex_escape(s: &str) -> String {
 }
 
 /// Text for LaTeX: escaped, with commands in `\texttt`.
-fn latex_text(text: &str) -> String {
+pub(crate) fn latex_text(text: &str) -> String {
     split_commands(text)
         .into_iter()
         .map(|(cmd, p)| {
@@ -662,7 +662,7 @@ fn latex_text(text: &str) -> String {
 }
 
 /// A value for the LaTeX document: bold text, a `bmatrix` for a matrix, a line per point.
-fn latex_value(v: &Value, unit: &str, lang: Lang, lead: &str) -> String {
+pub(crate) fn latex_value(v: &Value, unit: &str, lang: Lang, lead: &str) -> String {
     match v {
         Value::Matrix(rows) => format!(r"\[ {lead}{} \]", latex_matrix(rows, lang, r" \\ ")),
         Value::Points(p) => p
@@ -689,7 +689,7 @@ fn latex_value(v: &Value, unit: &str, lang: Lang, lead: &str) -> String {
     }
 }
 
-fn latex_solution(s: &Solution, lang: Lang) -> String {
+pub(crate) fn latex_solution(s: &Solution, lang: Lang) -> String {
     let w = words(lang);
     let mut out = format!(
         "\\section*{{{}}}\n{}\n\n",
@@ -738,22 +738,28 @@ fn latex_solution(s: &Solution, lang: Lang) -> String {
     out
 }
 
-/// The preamble: T1 encoding with Latin Modern (vector fonts, so the PDF copies and searches
-/// as text), babel in the language with its shorthands off (Portuguese `"` would otherwise eat
-/// the following space), amsmath for `bmatrix`.
+/// The answer key as one LaTeX document.
 fn latex_document(solutions: &[Solution], lang: Lang) -> String {
-    let babel = match lang {
-        Lang::En => "english",
-        Lang::Pt => "brazil",
-    };
-    let mut out = format!(
-        "\\documentclass[a4paper,11pt]{{article}}\n\\usepackage[utf8]{{inputenc}}\n\\usepackage[T1]{{fontenc}}\n\\usepackage{{lmodern}}\n\\usepackage[shorthands=off,{babel}]{{babel}}\n\\usepackage{{amsmath,amssymb}}\n\\usepackage[margin=2cm]{{geometry}}\n\\title{{{}}}\n\\date{{}}\n\\begin{{document}}\n\\maketitle\n",
-        latex_escape(words(lang).key)
-    );
+    let mut out = latex_preamble(words(lang).key, lang);
     for s in solutions {
         out += &latex_solution(s, lang);
         out += "\n";
     }
     out += "\\end{document}\n";
     out
+}
+
+/// The preamble of a document titled `title`, up to `\maketitle`: T1 encoding with Latin
+/// Modern (vector fonts, so the PDF copies and searches as text), babel in the language with
+/// its shorthands off (Portuguese `"` would otherwise eat the following space), amsmath for
+/// `bmatrix`.
+pub(crate) fn latex_preamble(title: &str, lang: Lang) -> String {
+    let babel = match lang {
+        Lang::En => "english",
+        Lang::Pt => "brazil",
+    };
+    format!(
+        "\\documentclass[a4paper,11pt]{{article}}\n\\usepackage[utf8]{{inputenc}}\n\\usepackage[T1]{{fontenc}}\n\\usepackage{{lmodern}}\n\\usepackage[shorthands=off,{babel}]{{babel}}\n\\usepackage{{amsmath,amssymb}}\n\\usepackage[margin=2cm]{{geometry}}\n\\title{{{}}}\n\\date{{}}\n\\begin{{document}}\n\\maketitle\n",
+        latex_escape(title)
+    )
 }
