@@ -83,6 +83,8 @@ pub mod book {
     pub mod study {}
     #[doc = include_str!("../book/src/cli.md")]
     pub mod cli {}
+    #[doc = include_str!("../book/src/quiz.md")]
+    pub mod quiz {}
     #[doc = include_str!("../book/src/exercises.md")]
     pub mod exercises {}
     #[doc = include_str!("../book/src/errata.md")]

@@ -92,6 +92,58 @@ fn latex_key_compiles_with_vector_fonts_in_both_languages() {
     }
 }
 
+#[test]
+#[ignore = "needs pdflatex and pdftotext; run by .ci/run"]
+fn quiz_sheets_compile_and_the_exam_matches_its_key() {
+    use luz::quiz::{sheet, variants};
+    let dir = scratch("quiz-latex");
+    for lang in [Lang::En, Lang::Pt] {
+        let q = variants(2027, 2, &luz::solver::ids(), lang).unwrap();
+        let mut texts = Vec::new();
+        for (name, which) in [
+            ("exam", sheet::Sheet::Exam),
+            ("key", sheet::Sheet::Key),
+            ("solutions", sheet::Sheet::Solutions),
+        ] {
+            let name = format!("{name}-{lang:?}");
+            std::fs::write(
+                dir.join(format!("{name}.tex")),
+                sheet::latex(&q, which, lang),
+            )
+            .unwrap();
+            run(
+                &dir,
+                "pdflatex",
+                &[
+                    "-interaction=nonstopmode",
+                    "-halt-on-error",
+                    &format!("{name}.tex"),
+                ],
+            );
+            let log = std::fs::read_to_string(dir.join(format!("{name}.log"))).unwrap();
+            assert!(
+                !log.contains("Missing character"),
+                "{name}: a character has no glyph"
+            );
+            texts.push(run(&dir, "pdftotext", &[&format!("{name}.pdf"), "-"]));
+        }
+        // The exam and the key print the same variants: each variant's heading, in order, in
+        // both, on the exam's pages and the key's.
+        let heading = lang.pick("Variant", "Variante");
+        let headings = |t: &str| {
+            t.lines()
+                .map(|l| l.trim_start_matches('\u{c}')) // pdftotext's page breaks
+                .filter(|l| l.starts_with(heading))
+                .map(String::from)
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(headings(&texts[0]), headings(&texts[1]));
+        assert_eq!(headings(&texts[0]).len(), 2);
+        let tolerance = lang.pick("(± 0.005)", "(± 0,005)");
+        assert!(texts[1].contains(tolerance), "the key's tolerances");
+    }
+}
+
 /// The display-math blocks of a Markdown page, in order.
 fn display_math(markdown: &str) -> Vec<String> {
     markdown

@@ -215,6 +215,10 @@ pub fn draw(base: &Exercise, seed: u64, number: u32, lang: Lang) -> Result<Varia
     };
     // A quiz's statement gives every value the student needs, the assumed ones too.
     solution.statement = crate::solver::complete_statement(&exercise, lang)?;
+    // A variant is a problem of its own: its givens are not marked as changed from the chapter.
+    for g in &mut solution.givens {
+        g.chapter = None;
+    }
     let mistakes = mistakes(&exercise, &solution, lang);
     Ok(Variant {
         seed,

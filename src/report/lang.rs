@@ -189,6 +189,10 @@ fn plain_number(x: f64) -> String {
             _ => format!("{m} × {power}"),
         };
     }
+    if x.fract() == 0.0 {
+        // An integer below 10⁶ prints as its digits, as the rounding below gives it.
+        return format!("{}", x as i64);
+    }
     let digits = (6 - 1 - a.log10().floor() as i32).clamp(0, 12) as usize;
     let s = format!("{x:.digits$}");
     let s = if s.contains('.') {

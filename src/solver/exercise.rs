@@ -108,7 +108,7 @@ impl Draw {
     }
 
     /// `Ok` for finite min ≤ max, a step > 0 and at most [`Draw::MAX_VALUES`] values.
-    fn check(&self, location: &Texts) -> Result<()> {
+    fn check(&self, location: impl Fn() -> Texts) -> Result<()> {
         let ok = [self.min, self.max, self.step]
             .iter()
             .all(|x| x.is_finite())
@@ -119,7 +119,7 @@ impl Draw {
             return Ok(());
         }
         Err(Error::invalid(
-            location.clone(),
+            location(),
             Texts::by(|l| {
                 format!(
                     "{} min {}, max {}, step {}",
@@ -325,16 +325,18 @@ impl Exercise {
             };
             check_value(&self.id, g, s.kind)?;
             if let Some(d) = &g.draw {
-                let location = Texts::by(|l| {
-                    format!(
-                        "{}, {}",
-                        given_location(&self.id, &g.name).get(l),
-                        l.pick("draw", "sorteio")
-                    )
-                });
+                let location = || {
+                    Texts::by(|l| {
+                        format!(
+                            "{}, {}",
+                            given_location(&self.id, &g.name).get(l),
+                            l.pick("draw", "sorteio")
+                        )
+                    })
+                };
                 if matches!(g.value, GivenValue::Text(_)) {
                     return Err(Error::invalid(
-                        location,
+                        location(),
                         Texts::by(|l| {
                             l.pick(
                                 "is for numbers; this given is a choice of words",
@@ -344,7 +346,7 @@ impl Exercise {
                         }),
                     ));
                 }
-                d.check(&location)?;
+                d.check(location)?;
             }
         }
         Ok(())

@@ -255,8 +255,11 @@ fn statement(exercise: &Exercise, changed: &[&str], lang: Lang, assumed_too: boo
         .givens
         .iter()
         .filter(|g| {
+            // A choice of words (6.5's exit face) is the solver's reading, stated in its
+            // assumptions, not a number the student needs.
             assumed_too
                 && g.assumed
+                && !matches!(g.value, exercise::GivenValue::Text(_))
                 && !changed.contains(&g.name.as_str())
                 && !mentioned.contains(&g.name.as_str())
         })
