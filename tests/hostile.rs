@@ -257,6 +257,50 @@ fn a_hostile_corpus_never_panics_and_every_refusal_is_clean() {
         a.extend(args.split(' ').map(String::from));
         run(format!("calc {formula} {args}"), a, None);
     }
+    // `luz check` answers that cannot be read, for every answer of four exercises.
+    for id in ["6.8", "6.19", "6.20", "6.21"] {
+        let solution =
+            luz::solver::solve(&luz::solver::builtin(id).unwrap(), luz::report::Lang::En).unwrap();
+        for a in solution.answers.iter().filter(|a| a.tolerance.is_some()) {
+            for v in ["", "nan", "inf", "1e400", "x", "1;2;3;4;5", "--", "0x10"] {
+                run(
+                    format!("check {id} {}={v}", a.key),
+                    vec!["check".into(), id.into(), format!("{}={v}", a.key)],
+                    None,
+                );
+            }
+        }
+        run(
+            format!("check {id} with no '='"),
+            vec!["check".into(), id.into(), "t".into()],
+            None,
+        );
+    }
+    // `luz quiz` flags.
+    for flags in [
+        "--exercises 6.0",
+        "--exercises 6.1,,6.2",
+        "--exercises 6.1,6.1",
+        "--variants x",
+        "--variants 0",
+        "--variants 10001",
+        "--seed 1.5",
+        "--seed 18446744073709551616",
+        "--format pdf",
+        "--stress 0",
+        "--stress 5 --key",
+        "--key --format gift",
+        "--solutions --format json",
+        "--key --format moodle",
+        "--json",
+    ] {
+        let mut a = vec!["quiz".to_string()];
+        if !flags.contains("--seed") {
+            a.extend(["--seed".to_string(), "1".to_string()]);
+        }
+        a.extend(flags.split(' ').map(String::from));
+        run(format!("quiz {flags}"), a, None);
+    }
     let _ = std::fs::remove_dir_all(&dir);
     assert!(cases >= 300, "only {cases} cases");
     assert!(

@@ -209,7 +209,27 @@ pub fn error_language(args: &[std::ffi::OsString]) -> Lang {
 pub fn usage_message(e: &clap::Error, lang: Lang) -> String {
     use clap::error::{ContextKind as C, ContextValue as V, ErrorKind as K};
     if lang == Lang::En {
-        return e.render().to_string();
+        let rendered = e.render().to_string();
+        if e.kind() == K::DisplayHelpOnMissingArgumentOrSubcommand {
+            return rendered; // `luz` alone: the help
+        }
+        // clap's message on two lines: the error, with the arguments it lists and its tip,
+        // then where to look; the usage block is left out.
+        let mut first = String::new();
+        for line in rendered.lines() {
+            let l = line.trim();
+            if l.is_empty() || l.starts_with("Usage:") || l.starts_with("For more information") {
+                continue;
+            }
+            if first.is_empty() {
+                first = l.to_string();
+            } else if l.starts_with("tip:") {
+                first += &format!("; {l}");
+            } else {
+                first += &format!(" {l}");
+            }
+        }
+        return format!("{first}\nFor more information, try '--help'.\n");
     }
     let get = |k: C| -> String {
         match e.get(k) {
@@ -258,7 +278,7 @@ pub fn usage_message(e: &clap::Error, lang: Lang) -> String {
         K::InvalidSubcommand => format!("comando desconhecido {:?}", get(C::InvalidSubcommand)),
         K::MissingRequiredArgument => format!("faltam argumentos obrigatórios: {arg}"),
         K::MissingSubcommand | K::DisplayHelpOnMissingArgumentOrSubcommand => {
-            "falta o comando (list, solve, key, calc, trace, radiosity, study, completions)".into()
+            "falta o comando (list, solve, key, quiz, check, calc, trace, radiosity, study, completions)".into()
         }
         K::ArgumentConflict => {
             let other = get(C::PriorArg);
@@ -276,5 +296,5 @@ pub fn usage_message(e: &clap::Error, lang: Lang) -> String {
     if !suggested.is_empty() {
         out += &format!("; talvez {suggested}?");
     }
-    format!("erro: {out}\n\nPara mais informações, tente '--help'.\n")
+    format!("erro: {out}\nPara mais informações, tente '--help'.\n")
 }

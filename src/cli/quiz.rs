@@ -58,7 +58,7 @@ fn exercise_ids(asked: &[String]) -> Result<Vec<&'static str>, Failure> {
             .ok_or_else(|| {
                 Failure::by(|l| {
                     format!(
-                        "--exercises {a}: {} {}",
+                        "--exercises {a:?}: {} {}",
                         l.pick(
                             "is not an exercise; the exercises are",
                             "não é um exercício; os exercícios são"
