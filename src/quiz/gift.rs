@@ -53,8 +53,7 @@ pub fn gift_escape(text: &str) -> String {
 /// The variants as GIFT, a category per exercise in the order they come.
 #[must_use]
 pub fn gift(variants: &[Variant], lang: Lang) -> String {
-    let seed = variants.first().map_or(0, |v| v.seed);
-    let mut out = format!("// luz quiz: {} {seed}\n\n", lang.pick("seed", "semente"));
+    let mut out = format!("// {}\n\n", super::header(variants, lang));
     let questions = super::in_parallel(variants, |v| questions(v, lang));
     let mut category = "";
     for (v, q) in variants.iter().zip(questions) {

@@ -254,6 +254,50 @@ pub fn variants(seed: u64, count: u32, ids: &[&str], lang: Lang) -> Result<Vec<V
         .collect()
 }
 
+/// How many draws the conditions refused, per exercise with any (`6.17: 12, 6.18: 30`), or
+/// "none": what each quiz file states in a comment, for the instructor.
+///
+/// ```
+/// let q = luz::quiz::variants(1, 5, &["6.1", "6.17"], luz::report::Lang::En)?;
+/// let n: u32 = q.iter().filter(|v| v.exercise.id == "6.17").map(|v| v.redrawn).sum();
+/// let summary = luz::quiz::redrawn_summary(&q, luz::report::Lang::En);
+/// assert_eq!(summary, if n == 0 { "none".to_string() } else { format!("6.17: {n}") });
+/// # Ok::<(), luz::Error>(())
+/// ```
+#[must_use]
+pub fn redrawn_summary(variants: &[Variant], lang: Lang) -> String {
+    let mut per: Vec<(&str, u32)> = Vec::new();
+    for v in variants.iter().filter(|v| v.redrawn > 0) {
+        match per.iter_mut().find(|(id, _)| *id == v.exercise.id) {
+            Some((_, n)) => *n += v.redrawn,
+            None => per.push((&v.exercise.id, v.redrawn)),
+        }
+    }
+    if per.is_empty() {
+        return lang.pick("none", "nenhum").into();
+    }
+    per.iter()
+        .map(|(id, n)| format!("{id}: {n}"))
+        .collect::<Vec<_>>()
+        .join(lang.list_separator())
+}
+
+/// The comment every quiz file opens with: the seed, the variants, the refused draws.
+pub(crate) fn header(variants: &[Variant], lang: Lang) -> String {
+    let seed = variants.first().map_or(0, |v| v.seed);
+    let count = variants.iter().map(|v| v.number).max().unwrap_or(0);
+    format!(
+        "luz quiz — {} {seed}, {count} {}; {}: {}",
+        lang.pick("seed", "semente"),
+        lang.pick("variants per exercise", "variantes por exercício"),
+        lang.pick(
+            "draws refused (degenerate) and drawn again",
+            "sorteios recusados (degenerados) e refeitos"
+        ),
+        redrawn_summary(variants, lang)
+    )
+}
+
 /// `write` applied to each variant, on all cores, in order.
 pub(crate) fn in_parallel(
     variants: &[Variant],

@@ -270,12 +270,9 @@ fn essay(v: &Variant, lang: Lang) -> String {
 /// The variants as one Moodle XML quiz, a category per exercise in the order they come.
 #[must_use]
 pub fn moodle_xml(variants: &[Variant], lang: Lang) -> String {
-    let seed = variants.first().map_or(0, |v| v.seed);
     let mut out = format!(
-        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- luz quiz: {} {seed}, {} {} -->\n<quiz>\n",
-        lang.pick("seed", "semente"),
-        variants.iter().map(|v| v.number).max().unwrap_or(0),
-        lang.pick("variants per exercise", "variantes por exercício"),
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- {} -->\n<quiz>\n",
+        xml_escape(&super::header(variants, lang)).replace("--", "- -")
     );
     let questions = super::in_parallel(variants, |v| {
         let parts = graded(&v.solution, &v.mistakes);

@@ -97,7 +97,8 @@ fn key_line(a: &crate::report::Answer, lang: Lang) -> String {
 #[must_use]
 pub fn markdown(variants: &[Variant], sheet: Sheet, lang: Lang) -> String {
     let mut out = format!(
-        "# {}\n\n{}\n",
+        "<!-- {} -->\n\n# {}\n\n{}\n",
+        super::header(variants, lang).replace("--", "- -"),
         title(variants, sheet, lang),
         instructions(lang)
     );
@@ -128,7 +129,8 @@ pub fn markdown(variants: &[Variant], sheet: Sheet, lang: Lang) -> String {
 /// The sheet as a LaTeX document, a new page per variant.
 #[must_use]
 pub fn latex(variants: &[Variant], sheet: Sheet, lang: Lang) -> String {
-    let mut out = latex_preamble(&title(variants, sheet, lang), lang);
+    let mut out = format!("% {}\n", super::header(variants, lang));
+    out += &latex_preamble(&title(variants, sheet, lang), lang);
     out += &format!("{}\n", latex_escape(instructions(lang)));
     for (i, (number, group)) in by_number(variants).into_iter().enumerate() {
         if i > 0 {
