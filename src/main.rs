@@ -33,7 +33,7 @@ enum Command {
         /// Solve all 22.
         #[arg(long)]
         all: bool,
-        /// Solve the exercise in this file (same schema as exercises/6.N.json).
+        /// Solve the exercise in this file (same schema as exercises/6.N.json; at most 16 MiB).
         #[arg(long)]
         file: Option<std::path::PathBuf>,
         /// Change a given: NAME=VALUE, with a unit if it has one (theta=45deg, d=3m, N=1,2,3);
@@ -116,7 +116,7 @@ enum Command {
     },
     /// Solve a room of patches by radiosity (Eq. 6.5) and print, or render, the solution.
     Radiosity {
-        /// The room file (JSON; see the book's radiosity chapter).
+        /// The room file (JSON, at most 16 MiB; see the book's radiosity chapter).
         room: std::path::PathBuf,
         /// How to compute the form factors.
         #[arg(long = "form-factors", value_enum, default_value_t = FfMethod::Auto)]
@@ -130,7 +130,7 @@ enum Command {
         /// The iterative solver.
         #[arg(long, value_enum, default_value_t = SolverArg::GaussSeidel)]
         solver: SolverArg,
-        /// Override the room's subdivision (patches per side of each quad).
+        /// Override the room's subdivision (patches per side of each quad), 1 to 64.
         #[arg(long)]
         subdivision: Option<usize>,
         /// Stop when the residual is below this.
@@ -142,13 +142,14 @@ enum Command {
         /// Output format.
         #[arg(long, value_enum, default_value_t = Format::Text)]
         format: Format,
-        /// Render the solution from the room's camera to this PNG (or .ppm) file.
+        /// Render the solution from the room's camera to this PNG (or .ppm) file; `-` writes a
+        /// PNG to stdout (the report then goes to stderr).
         #[arg(short = 'o', long)]
         output: Option<std::path::PathBuf>,
         /// Exposure of the render (default: the brightest non-emitting patch is white).
         #[arg(long)]
         exposure: Option<f64>,
-        /// Render width (overrides the room's camera).
+        /// Render width (overrides the room's camera; at most 2^26 pixels in all).
         #[arg(long)]
         width: Option<usize>,
         /// Render height (overrides the room's camera).
@@ -164,21 +165,23 @@ enum Command {
     },
     /// Render a scene with the Whitted ray tracer, or explain one pixel's ray tree.
     Trace {
-        /// The scene file (JSON; see the book's tracer chapter).
+        /// The scene file (JSON, at most 16 MiB, its OBJ meshes 256 MiB; see the book's tracer
+        /// chapter).
         scene: std::path::PathBuf,
-        /// The image to write (.png, or .ppm), atomically.
+        /// The image to write (.png, or .ppm), atomically; `-` writes a PNG to stdout (the text
+        /// then goes to stderr).
         #[arg(short = 'o', long)]
         output: Option<std::path::PathBuf>,
-        /// Image width (overrides the scene's camera).
+        /// Image width (overrides the scene's camera; at most 2^26 pixels in all).
         #[arg(long)]
         width: Option<usize>,
         /// Image height (overrides the scene's camera).
         #[arg(long)]
         height: Option<usize>,
-        /// Maximum depth of the ray tree (overrides the scene).
+        /// Maximum depth of the ray tree (overrides the scene), at most 64.
         #[arg(long)]
         depth: Option<usize>,
-        /// Samples per pixel side (S × S stratified samples per pixel).
+        /// Samples per pixel side (S × S stratified samples per pixel), 1 to 64.
         #[arg(long, default_value_t = 1)]
         samples: usize,
         /// Threads (default: one per core; at most 8 per core).

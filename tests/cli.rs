@@ -899,3 +899,82 @@ fn check_reads_a_quiz_variant_from_its_seed() {
     luz().args(["check", "6.8", &arg]).assert().code(1);
     fails(&["check", "6.8", "--seed", "9", &arg], "--variant");
 }
+
+/// `-o -` writes the image to stdout (PNG), and the command's text (`--stats`, radiosity's
+/// report) to stderr, so that the bytes on stdout are the image alone.
+#[test]
+fn dash_writes_the_image_to_stdout_and_the_text_to_stderr() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let scene = format!("{root}/exercises/scenes/four-spheres.json");
+    let out = luz()
+        .args([
+            "trace", &scene, "--width", "16", "--height", "12", "--stats", "-o", "-",
+        ])
+        .assert()
+        .success();
+    let o = out.get_output();
+    assert!(o.stdout.starts_with(b"\x89PNG\r\n\x1a\n"));
+    assert!(o.stdout.ends_with(b"IEND\xaeB`\x82"), "a whole PNG");
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("16 × 12 pixels"), "{err}");
+    let room = format!("{root}/exercises/rooms/unit-cube.json");
+    let out = luz()
+        .args([
+            "radiosity",
+            &room,
+            "--subdivision",
+            "2",
+            "--width",
+            "8",
+            "--height",
+            "8",
+            "-o",
+            "-",
+        ])
+        .assert()
+        .success();
+    let o = out.get_output();
+    assert!(o.stdout.starts_with(b"\x89PNG\r\n\x1a\n"));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("patches"));
+    // Only -o takes "-": a chart is a named SVG file.
+    fails(&["study", "sphere", "--quick", "--chart", "-"], "--chart -");
+}
+
+/// A render killed with SIGTERM, SIGINT or SIGHUP exits with 130 and leaves neither the image
+/// nor a temporary file behind.
+#[cfg(unix)]
+#[test]
+fn a_killed_render_leaves_nothing_behind() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let scene = format!("{root}/exercises/scenes/four-spheres.json");
+    for signal in ["TERM", "INT", "HUP"] {
+        let dir = std::env::temp_dir().join(format!("luz-kill-{signal}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let image = dir.join("big.png");
+        let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("luz"))
+            .args([
+                "trace", &scene, "--width", "4000", "--height", "3000", "--quiet", "-o",
+            ])
+            .arg(&image)
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .unwrap();
+        // Well into the render (which takes seconds), then the signal.
+        std::thread::sleep(std::time::Duration::from_millis(400));
+        let sent = std::process::Command::new("kill")
+            .args([format!("-{signal}"), child.id().to_string()])
+            .status()
+            .unwrap();
+        assert!(sent.success());
+        let status = child.wait().unwrap();
+        assert_eq!(status.code(), Some(130), "SIG{signal}");
+        let left: Vec<_> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        assert!(left.is_empty(), "SIG{signal} left {left:?}");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}

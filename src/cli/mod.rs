@@ -141,9 +141,12 @@ pub enum ImageFormat {
 }
 
 impl ImageFormat {
-    /// The format `path` names by its extension (`.png` or `.ppm`, any case); any other
-    /// extension, or none, is refused, naming it.
+    /// The format `path` names by its extension (`.png` or `.ppm`, any case), PNG for `-`
+    /// (stdout); any other extension, or none, is refused, naming it.
     pub fn of(path: &Path) -> Result<Self, Failure> {
+        if path.as_os_str() == "-" {
+            return Ok(ImageFormat::Png); // stdout
+        }
         let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
         match ext.to_ascii_lowercase().as_str() {
             "png" => Ok(ImageFormat::Png),

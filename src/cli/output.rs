@@ -2,7 +2,7 @@
 //!
 //! An output path must be new or a regular file: a directory, a symbolic link, a device, a FIFO
 //! or a socket there is refused (exit 2) before any work starts, and again just before the file
-//! replaces it. The bytes go to a temporary file created exclusively, with an unpredictable name,
+//! replaces it. `-o -` writes to stdout instead ([`OutputFile::check_or_stdout`]). The bytes go to a temporary file created exclusively, with an unpredictable name,
 //! in the target's directory (the `tempfile` crate), which is then renamed over the target; it
 //! is removed on every error and, through [`remove_pending_on_signal`], on SIGINT, SIGTERM and
 //! SIGHUP.
@@ -35,6 +35,8 @@ pub fn remove_pending_on_signal() {
 pub struct OutputFile {
     flag: &'static str,
     path: PathBuf,
+    /// `-`: the bytes go to stdout.
+    stdout: bool,
 }
 
 impl OutputFile {
@@ -44,9 +46,27 @@ impl OutputFile {
         let out = Self {
             flag,
             path: path.to_path_buf(),
+            stdout: false,
         };
         out.still_writable()?;
         Ok(out)
+    }
+
+    /// [`OutputFile::check`], or stdout for the path `-` (an image piped to another program).
+    pub fn check_or_stdout(flag: &'static str, path: &Path) -> Result<Self, Failure> {
+        if path.as_os_str() == "-" {
+            return Ok(Self {
+                flag,
+                path: path.to_path_buf(),
+                stdout: true,
+            });
+        }
+        Self::check(flag, path)
+    }
+
+    /// Whether the bytes go to stdout (`-o -`): then the command's text goes to stderr.
+    pub fn is_stdout(&self) -> bool {
+        self.stdout
     }
 
     /// The path.
@@ -139,6 +159,26 @@ fn kind_of_special(_: &std::fs::FileType) -> (&'static str, &'static str) {
 /// name, mode 0644), then renamed over it, so an interrupted or failed write never leaves a
 /// half-written file at the path, nor the temporary file.
 pub fn write_atomically(out: &OutputFile, bytes: &[u8]) -> Result<(), Failure> {
+    if out.stdout {
+        // A closed pipe ends quietly, as the text output does; any other failure is reported.
+        let mut s = std::io::stdout().lock();
+        return match s.write_all(bytes).and_then(|_| s.flush()) {
+            Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+                let why = io_problem(&e);
+                Err(Failure::by(move |l| {
+                    format!(
+                        "-o -: {}: {}",
+                        l.pick(
+                            "cannot write to stdout",
+                            "não foi possível escrever na saída"
+                        ),
+                        why.get(l)
+                    )
+                }))
+            }
+            _ => Ok(()),
+        };
+    }
     out.still_writable()?;
     let name = out.path.file_name().unwrap_or_default().to_string_lossy();
     let failed = |e: std::io::Error| {

@@ -151,7 +151,7 @@ pub fn run(a: &Args) -> Result<String, Failure> {
     let output = a
         .output
         .as_deref()
-        .map(|p| OutputFile::check("-o", p))
+        .map(|p| OutputFile::check_or_stdout("-o", p))
         .transpose()?;
     let room = load(&a.room, a.subdivision)?;
     let opts = SolveOptions {
@@ -194,6 +194,7 @@ pub fn run(a: &Args) -> Result<String, Failure> {
     let sol = room.solve(&f, a.solver, &opts)?;
     let t_solve = t1.elapsed().as_secs_f64();
     let mut image_path = None;
+    let to_stderr = output.as_ref().is_some_and(OutputFile::is_stdout);
     if let (Some(output), Some(image_format), Some(camera)) = (output, image_format, camera) {
         let path = output.path();
         let exposure = match a.exposure {
@@ -239,10 +240,15 @@ pub fn run(a: &Args) -> Result<String, Failure> {
         seconds_solve: t_solve,
         image: image_path,
     };
-    match a.format {
-        Format::Json => Ok(serde_json::to_string_pretty(&out)? + "\n"),
-        Format::Text => Ok(text(&out, a.lang)),
+    let report = match a.format {
+        Format::Json => serde_json::to_string_pretty(&out)? + "\n",
+        Format::Text => text(&out, a.lang),
+    };
+    if to_stderr {
+        eprint!("{report}"); // stdout holds the image
+        return Ok(String::new());
     }
+    Ok(report)
 }
 
 fn text(o: &Out, l: Lang) -> String {

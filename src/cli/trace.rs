@@ -110,7 +110,7 @@ pub fn run(a: &Args) -> Result<String, Failure> {
     let output = a
         .output
         .as_deref()
-        .map(|p| OutputFile::check("-o", p))
+        .map(|p| OutputFile::check_or_stdout("-o", p))
         .transpose()?;
     let text = super::read_input(
         ("scene file", "o arquivo da cena"),
@@ -184,10 +184,11 @@ pub fn run(a: &Args) -> Result<String, Failure> {
     let (width, height) = (scene.camera.width, scene.camera.height);
     write_atomically(&output, &image_format.encode_rgb8(width, height, &rgb)?)?;
     drop(rgb);
+    let to_stderr = output.is_stdout();
     if a.stats {
         let total = counts.total();
         let l = a.lang;
-        let words: [&str; 8] = match l {
+        let words: [&str; 9] = match l {
             Lang::En => [
                 "sample(s) per pixel",
                 "rays",
@@ -197,6 +198,7 @@ pub fn run(a: &Args) -> Result<String, Failure> {
                 "refracted",
                 "in all",
                 "million rays per second",
+                "thread(s)",
             ],
             Lang::Pt => [
                 "amostra(s) por pixel",
@@ -207,6 +209,7 @@ pub fn run(a: &Args) -> Result<String, Failure> {
                 "refratados",
                 "no total",
                 "milhões de raios por segundo",
+                "linha(s) de execução",
             ],
         };
         let [
@@ -218,9 +221,10 @@ pub fn run(a: &Args) -> Result<String, Failure> {
             refracted,
             in_all,
             rate,
+            threads,
         ] = words;
-        return Ok(format!(
-            "{} × {} pixels, {} {per_pixel}, {} thread(s): {} s\n{rays}: {} {primary}, {} {shadow}, {} {reflected}, {} {refracted}, {total} {in_all}\n{} {rate}\n",
+        let text = format!(
+            "{} × {} pixels, {} {per_pixel}, {} {threads}: {} s\n{rays}: {} {primary}, {} {shadow}, {} {reflected}, {} {refracted}, {total} {in_all}\n{} {rate}\n",
             width,
             height,
             a.samples * a.samples,
@@ -231,7 +235,12 @@ pub fn run(a: &Args) -> Result<String, Failure> {
             counts.reflected,
             counts.refracted,
             l.num(total as f64 / seconds / 1e6)
-        ));
+        );
+        if to_stderr {
+            eprint!("{text}"); // stdout holds the image
+            return Ok(String::new());
+        }
+        return Ok(text);
     }
     Ok(String::new())
 }
