@@ -134,11 +134,11 @@ enum Command {
         #[arg(long)]
         subdivision: Option<usize>,
         /// Stop when the residual is below this.
-        #[arg(long, default_value_t = 1e-8)]
+        #[arg(long, default_value_t = 1e-8, allow_hyphen_values = true)]
         tolerance: f64,
-        /// The cap on iterations.
-        #[arg(long = "max-iterations", default_value_t = 100_000)]
-        max_iterations: usize,
+        /// The cap on iterations (at least 1).
+        #[arg(long = "max-iterations", default_value_t = 100_000, value_parser = clap::value_parser!(u64).range(1..=1_000_000_000))]
+        max_iterations: u64,
         /// Output format.
         #[arg(long, value_enum, default_value_t = Format::Text)]
         format: Format,
@@ -147,7 +147,7 @@ enum Command {
         #[arg(short = 'o', long)]
         output: Option<std::path::PathBuf>,
         /// Exposure of the render (default: the brightest non-emitting patch is white).
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         exposure: Option<f64>,
         /// Render width (overrides the room's camera; at most 2^26 pixels in all).
         #[arg(long)]
@@ -160,7 +160,7 @@ enum Command {
         samples: usize,
         /// The memory the n × n form-factor matrix may take, in GiB (default: 80 % of the
         /// memory available); a larger room is refused before anything is allocated.
-        #[arg(long = "max-memory", value_name = "GIB")]
+        #[arg(long = "max-memory", value_name = "GIB", allow_hyphen_values = true)]
         max_memory: Option<f64>,
     },
     /// Render a scene with the Whitted ray tracer, or explain one pixel's ray tree.
@@ -189,7 +189,7 @@ enum Command {
         threads: Option<usize>,
         /// Refuse a render that could cast more rays than this at worst (pixels × samples² ×
         /// (1 + light samples) × its ray tree, 2 rays per level with glass).
-        #[arg(long = "max-rays", default_value_t = 1e12)]
+        #[arg(long = "max-rays", default_value_t = 1e12, allow_hyphen_values = true)]
         max_rays: f64,
         /// No progress bar.
         #[arg(long)]
@@ -534,9 +534,12 @@ fn main() -> ExitCode {
             samples,
             max_memory,
         } => {
-            let checked = max_memory
-                .map(|m| cli::positive_flag("--max-memory", m))
-                .transpose()
+            let checked = cli::positive_flag("--tolerance", tolerance)
+                .and_then(|_| {
+                    max_memory
+                        .map(|m| cli::positive_flag("--max-memory", m))
+                        .transpose()
+                })
                 .and_then(|_| {
                     exposure
                         .map(|e| cli::positive_flag("--exposure", e))
@@ -563,7 +566,7 @@ fn main() -> ExitCode {
                     },
                     subdivision,
                     tolerance,
-                    max_iterations,
+                    max_iterations: usize::try_from(max_iterations).unwrap_or(usize::MAX),
                     format,
                     output,
                     exposure,

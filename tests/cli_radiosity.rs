@@ -381,3 +381,26 @@ fn an_emission_that_would_overflow_is_refused_naming_it() {
         .assert()
         .success();
 }
+
+/// Flags that take numbers take negative ones as values (to refuse them by name), and the
+/// refusal names the flag as typed.
+#[test]
+fn negative_and_zero_flag_values_are_refused_naming_the_flag() {
+    let room = format!(
+        "{}/exercises/rooms/unit-cube.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    for (args, needle) in [
+        (vec!["--tolerance", "-1"], "--tolerance = -1"),
+        (vec!["--max-iterations", "0"], "--max-iterations"),
+        (vec!["--exposure", "-2"], "--exposure = -2"),
+        (vec!["--max-memory", "-1"], "--max-memory = -1"),
+    ] {
+        let mut cmd = assert_cmd::Command::cargo_bin("luz").unwrap();
+        cmd.env("LANG", "C").arg("radiosity").arg(&room).args(&args);
+        let out = cmd.assert().code(2);
+        let err = String::from_utf8_lossy(&out.get_output().stderr).into_owned();
+        assert!(err.contains(needle), "{args:?}: {err}");
+        assert!(out.get_output().stdout.is_empty());
+    }
+}
