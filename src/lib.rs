@@ -16,6 +16,7 @@
 //! | [`camera`], [`image`] | — | the pinhole camera and the image buffer shared by the displays |
 //! | [`report`] | — | languages, worked steps and values, the four output formats (below `solver` and `trace`) |
 //! | [`solver`] | — | the 22 exercises solved step by step, answer keys, known mistakes, the formula calculator |
+//! | [`figure`] | — | SVG figures of the geometric exercises, from their solutions |
 //! | [`quiz`] | — | per-student variants drawn from a seed; Moodle XML, GIFT, exam sheets and keys |
 //! | [`trace`] | §6.4, §6.7–6.8 | a small Whitted ray tracer made of the functions above |
 //! | [`study`] | — | speed against accuracy of the methods (`luz study`) |
@@ -48,6 +49,7 @@ pub mod image;
 pub mod raster;
 pub mod solver;
 pub mod quiz;
+pub mod figure;
 pub mod trace;
 pub mod study;
 

@@ -40,6 +40,10 @@ enum Command {
         /// ID:NAME=VALUE (6.8:D=10) names the exercise when several are solved.
         #[arg(long = "set", value_name = "NAME=VALUE")]
         sets: Vec<String>,
+        /// Also draw the exercise's figure to this SVG file (6.5, 6.8, 6.9, 6.11, 6.12, 6.19,
+        /// 6.20, 6.21), from the solution's numbers; one exercise at a time.
+        #[arg(long, value_name = "FILE.svg")]
+        svg: Option<std::path::PathBuf>,
         #[command(flatten)]
         out: OutArgs,
     },
@@ -382,8 +386,17 @@ fn main() -> ExitCode {
             all,
             file,
             sets,
+            svg,
             out,
-        } => cli::solver::solve_cmd(&ids, all, file.as_deref(), &sets, out.format(), lang),
+        } => cli::solver::solve_cmd(
+            &ids,
+            all,
+            file.as_deref(),
+            &sets,
+            svg.as_deref(),
+            out.format(),
+            lang,
+        ),
         Command::Key { sets, out } => cli::solver::key(&sets, out.format(), lang),
         Command::Quiz {
             seed,

@@ -1,5 +1,6 @@
-//! The book's exercise pages are what `luz solve ID --format markdown --lang en` prints. This
-//! test fails when a committed page differs from the solver's output; regenerate the pages with
+//! The book's exercise pages are what `luz solve ID --format markdown --lang en` prints, with
+//! the exercise's figure (what `luz solve ID --svg F.svg` draws) after the statement. This test
+//! fails when a committed page or figure differs from the solver's output; regenerate them with
 //! `LUZ_BLESS=1 cargo test --test book_pages`.
 
 use luz::report::Lang;
@@ -7,14 +8,26 @@ use luz::report::render::{Format, render};
 use luz::solver::{builtin, ids, solve};
 use std::path::PathBuf;
 
-fn page(id: &str) -> String {
-    render(
-        &[solve(&builtin(id).unwrap(), Lang::En).unwrap()],
-        Format::Markdown,
-        Lang::En,
-        false,
-    )
-    .unwrap()
+fn page(id: &str) -> (String, Option<String>) {
+    let s = solve(&builtin(id).unwrap(), Lang::En).unwrap();
+    let text = render(std::slice::from_ref(&s), Format::Markdown, Lang::En, false).unwrap();
+    let Some(svg) = luz::figure::exercise_figure(&s, Lang::En) else {
+        return (text, None);
+    };
+    // The figure after the statement (the page's first quoted paragraph).
+    let at = text
+        .find("\n> ")
+        .and_then(|i| text[i + 1..].find("\n\n").map(|j| i + 1 + j + 2));
+    let image = format!("![Figure of exercise {id}](../images/exercises/{id}.svg)\n\n");
+    let page = match at {
+        Some(k) => format!("{}{image}{}", &text[..k], &text[k..]),
+        None => format!("{text}\n{image}"),
+    };
+    (page, Some(svg))
+}
+
+fn figure_path(id: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("book/src/images/exercises/{id}.svg"))
 }
 
 fn path(id: &str) -> PathBuf {
@@ -25,8 +38,9 @@ fn path(id: &str) -> PathBuf {
 fn committed_pages_match_the_solver() {
     let bless = std::env::var_os("LUZ_BLESS").is_some();
     let mut stale = Vec::new();
+    let mut figures = 0;
     for id in ids() {
-        let want = page(id);
+        let (want, svg) = page(id);
         let p = path(id);
         if bless {
             std::fs::create_dir_all(p.parent().unwrap()).unwrap();
@@ -34,7 +48,31 @@ fn committed_pages_match_the_solver() {
         } else if std::fs::read_to_string(&p).ok().as_deref() != Some(want.as_str()) {
             stale.push(id);
         }
+        let f = figure_path(id);
+        match svg {
+            Some(svg) if bless => {
+                std::fs::create_dir_all(f.parent().unwrap()).unwrap();
+                std::fs::write(&f, &svg).unwrap();
+                figures += 1;
+            }
+            Some(svg) => {
+                figures += 1;
+                if std::fs::read_to_string(&f).ok().as_deref() != Some(svg.as_str()) {
+                    stale.push(id);
+                }
+            }
+            None => assert!(
+                !f.exists(),
+                "{id} has no figure, but {} is there",
+                f.display()
+            ),
+        }
     }
+    assert_eq!(
+        figures,
+        luz::figure::WITH_FIGURES.len(),
+        "every figure is on its page"
+    );
     assert!(
         stale.is_empty(),
         "book pages differ from the solver for {stale:?}: run LUZ_BLESS=1 cargo test --test book_pages"

@@ -978,3 +978,29 @@ fn a_killed_render_leaves_nothing_behind() {
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }
+
+#[test]
+fn solve_draws_the_figure_of_one_exercise() {
+    let dir = std::env::temp_dir().join(format!("luz-svg-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let svg = dir.join("fig.svg");
+    let s = svg.to_str().unwrap();
+    let text = stdout(&["solve", "6.8", "--set", "D=9", "--svg", s]);
+    assert!(text.contains("Exercise 6.8"));
+    let drawn = std::fs::read_to_string(&svg).unwrap();
+    assert!(drawn.starts_with("<svg") && drawn.contains("x = 6 m"));
+    fails(&["solve", "6.1", "--svg", s], "no figure");
+    fails(&["solve", "6.8", "6.9", "--svg", s], "one exercise");
+    fails(
+        &[
+            "solve",
+            "6.8",
+            "--svg",
+            dir.join("fig.png").to_str().unwrap(),
+        ],
+        ".svg",
+    );
+    assert!(!dir.join("fig.png").exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

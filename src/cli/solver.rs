@@ -36,9 +36,21 @@ pub fn solve_cmd(
     all: bool,
     file: Option<&std::path::Path>,
     sets: &[String],
+    svg: Option<&std::path::Path>,
     format: Format,
     lang: Lang,
 ) -> Result<String, Failure> {
+    let svg = svg
+        .map(|p| {
+            if !p.extension().is_some_and(|e| e.eq_ignore_ascii_case("svg")) {
+                return Err(Failure::new(
+                    format!("--svg {}: the figure is an SVG file (.svg)", p.display()),
+                    format!("--svg {}: a figura é um arquivo SVG (.svg)", p.display()),
+                ));
+            }
+            super::OutputFile::check("--svg", p)
+        })
+        .transpose()?;
     let mut exercises: Vec<Exercise> = Vec::new();
     if let Some(path) = file {
         if !ids_given.is_empty() || all {
@@ -83,7 +95,29 @@ pub fn solve_cmd(
         .iter()
         .map(|e| solve(e, lang))
         .collect::<luz::Result<Vec<_>>>()?;
-    Ok(render(&solutions, format, lang, bold(format))?)
+    let text = render(&solutions, format, lang, bold(format))?;
+    if let Some(out) = svg {
+        let [s] = solutions.as_slice() else {
+            return Err(Failure::new(
+                "--svg draws one exercise's figure: give one exercise",
+                "--svg desenha a figura de um exercício: dê um só exercício",
+            ));
+        };
+        let figure = luz::figure::exercise_figure(s, lang).ok_or_else(|| {
+            let with = luz::figure::WITH_FIGURES.join(", ");
+            let id = s.id.clone();
+            Failure::by(move |l| match l {
+                Lang::En => format!(
+                    "--svg: exercise {id} has no figure here (the exercises with one: {with})"
+                ),
+                Lang::Pt => {
+                    format!("--svg: o exercício {id} não tem figura aqui (os que têm: {with})")
+                }
+            })
+        })?;
+        super::write_atomically(&out, figure.as_bytes())?;
+    }
+    Ok(text)
 }
 
 /// Applies `--set` values: `NAME=VALUE` when there is one exercise, `ID:NAME=VALUE` (as
@@ -127,7 +161,7 @@ pub(crate) fn apply_sets(
 /// `luz key`: the answer key of all 22 exercises, with `--set ID:NAME=VALUE` changes.
 pub fn key(sets: &[String], format: Format, lang: Lang) -> Result<String, Failure> {
     // The key is `solve --all`: every built-in exercise, with the changes asked for.
-    solve_cmd(&[], true, None, sets, format, lang)
+    solve_cmd(&[], true, None, sets, None, format, lang)
 }
 
 /// `luz calc`.

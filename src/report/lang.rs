@@ -89,7 +89,21 @@ impl Lang {
     /// ```
     #[must_use]
     pub fn num(self, x: f64) -> String {
-        let s = plain_number(x);
+        self.num_to(x, 6)
+    }
+
+    /// [`Lang::num`] to `figures` significant figures (1 to 17; an integer part is never rounded),
+    /// for labels and tables.
+    ///
+    /// ```
+    /// use luz::report::Lang;
+    /// assert_eq!(Lang::En.num_to(1256.6370614359173, 3), "1257"); // no rounding left of the point
+    /// assert_eq!(Lang::Pt.num_to(0.4472135954999579, 3), "0,447");
+    /// assert_eq!(Lang::En.num_to(8.216e-15, 4), "8.216 × 10⁻¹⁵");
+    /// ```
+    #[must_use]
+    pub fn num_to(self, x: f64, figures: usize) -> String {
+        let s = plain_number(x, figures.clamp(1, 17));
         match self {
             Lang::En => s,
             Lang::Pt => s.replace('.', ","),
@@ -163,8 +177,9 @@ impl Lang {
     }
 }
 
-/// The digits of `x` with a decimal point, as [`Lang::num`] describes.
-fn plain_number(x: f64) -> String {
+/// The digits of `x` to `figures` significant figures with a decimal point, as [`Lang::num`]
+/// describes.
+fn plain_number(x: f64, figures: usize) -> String {
     if !x.is_finite() {
         return if x.is_nan() {
             "?".into()
@@ -179,7 +194,7 @@ fn plain_number(x: f64) -> String {
     }
     let a = x.abs();
     if !(1e-4..1e6).contains(&a) {
-        let s = format!("{x:.5e}");
+        let s = format!("{x:.prec$e}", prec = figures - 1);
         let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
         let m = m.trim_end_matches('0').trim_end_matches('.');
         let power = format!("10{}", superscript(e));
@@ -193,7 +208,7 @@ fn plain_number(x: f64) -> String {
         // An integer below 10⁶ prints as its digits, as the rounding below gives it.
         return format!("{}", x as i64);
     }
-    let digits = (6 - 1 - a.log10().floor() as i32).clamp(0, 12) as usize;
+    let digits = (figures as i32 - 1 - a.log10().floor() as i32).clamp(0, 12) as usize;
     let s = format!("{x:.digits$}");
     let s = if s.contains('.') {
         s.trim_end_matches('0').trim_end_matches('.').to_string()

@@ -277,6 +277,14 @@ pub(crate) const SPECS_6_21: &[Spec] = &[
     spec("triangle_values", Kind::Numbers(3)),
 ];
 
+/// Exercise 6.21's quadrilateral, a diamond; its first three vertices are the triangle.
+pub(crate) const QUAD_6_21: [DVec2; 4] = [
+    DVec2::new(1.0, 0.0),
+    DVec2::new(0.0, 1.0),
+    DVec2::new(-1.0, 0.0),
+    DVec2::new(0.0, -1.0),
+];
+
 pub(crate) fn ex_6_21(i: &Inputs, w: &mut Work) -> Result<()> {
     let p = i.vec2("p");
     let qv = i.nums("quad_values");
@@ -289,12 +297,7 @@ pub(crate) fn ex_6_21(i: &Inputs, w: &mut Work) -> Result<()> {
         "Four arbitrary vertex values do not lie on one plane, so on a quadrilateral the result depends on which edges the scanline crosses: rotating the polygon, or scanning by columns instead of rows, changes it.",
         "Quatro valores arbitrários não estão num plano, então num quadrilátero o resultado depende de quais arestas a linha de varredura cruza: girar o polígono, ou varrer por colunas em vez de linhas, o muda.",
     ));
-    let quad = [
-        DVec2::new(1.0, 0.0),
-        DVec2::new(0.0, 1.0),
-        DVec2::new(-1.0, 0.0),
-        DVec2::new(0.0, -1.0),
-    ];
+    let quad = QUAD_6_21;
     if i.assumed("p") {
         let list = |v: &[DVec2]| {
             v.iter()

@@ -172,6 +172,12 @@ pub fn solve(exercise: &Exercise, lang: Lang) -> Result<Solution> {
     Ok(s)
 }
 
+/// Exercise 6.21's quadrilateral (a diamond; its first three vertices are the triangle), for
+/// the figure.
+pub(crate) fn exercise_6_21_quad() -> [glam::DVec2; 4] {
+    geometry::QUAD_6_21
+}
+
 /// The statement as a quiz gives it, complete on its own: [`solve`]'s statement (the changed
 /// givens in it, or in a closing sentence) followed by the values of the givens the chapter
 /// leaves out and the solver assumes (a worked example's ray, the coefficients of "broad
