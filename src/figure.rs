@@ -64,7 +64,7 @@ enum Item {
     Line(DVec2, DVec2, Pen, bool),
     Circle(DVec2, f64, Pen),
     Dot(DVec2, Pen),
-    Polygon(Vec<DVec2>, &'static str),
+    Polygon(Vec<DVec2>, String, bool),
     Text(DVec2, String, Pen),
 }
 
@@ -101,8 +101,15 @@ impl Figure {
         self.items.push(Item::Dot(p, pen));
     }
 
-    fn polygon(&mut self, points: Vec<DVec2>, fill: &'static str) {
-        self.items.push(Item::Polygon(points, fill));
+    fn polygon(&mut self, points: Vec<DVec2>, fill: &str) {
+        self.items
+            .push(Item::Polygon(points, fill.to_string(), true));
+    }
+
+    /// A filled rectangle with no outline (a cell).
+    fn cell(&mut self, lo: DVec2, hi: DVec2, fill: String) {
+        let points = vec![lo, DVec2::new(hi.x, lo.y), hi, DVec2::new(lo.x, hi.y)];
+        self.items.push(Item::Polygon(points, fill, false));
     }
 
     fn text(&mut self, at: DVec2, text: impl Into<String>, pen: Pen) {
@@ -124,7 +131,7 @@ impl Figure {
                 }
                 Item::Circle(c, r, _) => grow(*c, *r),
                 Item::Dot(p, _) | Item::Text(p, ..) => grow(*p, 0.0),
-                Item::Polygon(ps, _) => ps.iter().for_each(|p| grow(*p, 0.0)),
+                Item::Polygon(ps, ..) => ps.iter().for_each(|p| grow(*p, 0.0)),
             }
         }
         // At least a third as tall as wide, so that a flat drawing keeps room for its labels.
@@ -166,7 +173,7 @@ impl Figure {
         out += "</defs>\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
         for item in &self.items {
             match item {
-                Item::Polygon(ps, fill) => {
+                Item::Polygon(ps, fill, outline) => {
                     let pts: Vec<String> = ps
                         .iter()
                         .map(|p| {
@@ -174,9 +181,14 @@ impl Figure {
                             format!("{:.1},{:.1}", q.x, q.y)
                         })
                         .collect();
+                    let stroke = if *outline {
+                        "stroke:#333;stroke-width:2\""
+                    } else {
+                        "stroke:none\" shape-rendering=\"crispEdges\""
+                    };
                     let _ = writeln!(
                         out,
-                        "<polygon points=\"{}\" style=\"fill:{fill};stroke:#333;stroke-width:2\"/>",
+                        "<polygon points=\"{}\" style=\"fill:{fill};{stroke}/>",
                         pts.join(" ")
                     );
                 }
@@ -718,4 +730,84 @@ fn scan_orders(s: &Solution, lang: Lang) -> Option<String> {
         lang.num_to(rows("triangle", 1)?, 3)
     );
     Some(f.svg(560.0, &caption))
+}
+
+/// A hemicube's cells coloured by their delta form factor (darker is larger), the top face in
+/// the middle and the four half side faces folded out around it (§6.4): the picture of how much
+/// each cell's view counts, the same for every patch.
+///
+/// ```
+/// use luz::radiosity::hemicube::Hemicube;
+/// let svg = luz::figure::hemicube_cells(&Hemicube::new(8)?, luz::report::Lang::En);
+/// assert_eq!(svg.matches("<polygon").count(), 8 * 8 + 4 * 8 * 4 + 1); // and the top's outline
+/// # Ok::<(), luz::Error>(())
+/// ```
+#[must_use]
+pub fn hemicube_cells(h: &crate::radiosity::hemicube::Hemicube, lang: Lang) -> String {
+    let n = h.resolution();
+    let (top, side) = (h.top_deltas(), h.side_deltas());
+    let peak = top.iter().copied().fold(0.0, f64::max);
+    let shade = |d: f64| {
+        // White to deep blue, linear in ΔF.
+        let k = (d / peak).clamp(0.0, 1.0);
+        let mix = |a: f64, b: f64| (a + (b - a) * k).round() as u8;
+        format!(
+            "#{:02x}{:02x}{:02x}",
+            mix(255.0, 16.0),
+            mix(255.0, 60.0),
+            mix(255.0, 140.0)
+        )
+    };
+    let c = 2.0 / n as f64;
+    let mut f = Figure::new();
+    for j in 0..n {
+        for i in 0..n {
+            let lo = DVec2::new(-1.0 + i as f64 * c, -1.0 + j as f64 * c);
+            f.cell(lo, lo + DVec2::splat(c), shade(top[j * n + i]));
+        }
+    }
+    // Each side's row k (height z from the horizon) folds out to distance 2 − z from the centre.
+    for k in 0..n / 2 {
+        for i in 0..n {
+            let d = side[k * n + i];
+            let (a, b) = (-1.0 + i as f64 * c, -1.0 + (i + 1) as f64 * c);
+            let (far, near) = (2.0 - k as f64 * c, 2.0 - (k + 1) as f64 * c);
+            for (lo, hi) in [
+                (DVec2::new(near, a), DVec2::new(far, b)),
+                (DVec2::new(-far, a), DVec2::new(-near, b)),
+                (DVec2::new(a, near), DVec2::new(b, far)),
+                (DVec2::new(a, -far), DVec2::new(b, -near)),
+            ] {
+                f.cell(lo, hi, shade(d));
+            }
+        }
+    }
+    let sum: f64 = top.iter().sum::<f64>() + 4.0 * side.iter().sum::<f64>();
+    let caption = format!(
+        "{} N = {n}: ΔF {} {} {} {}, {} {}",
+        lang.pick("Hemicube", "Hemicubo"),
+        lang.pick("from", "de"),
+        lang.num_to(
+            side.iter()
+                .copied()
+                .filter(|d| *d > 0.0)
+                .fold(f64::INFINITY, f64::min),
+            3
+        ),
+        lang.pick("to", "a"),
+        lang.num_to(peak, 3),
+        lang.pick("sum", "soma"),
+        lang.num_to(sum, 6)
+    );
+    f.polygon(
+        vec![
+            DVec2::new(-1.0, -1.0),
+            DVec2::new(1.0, -1.0),
+            DVec2::ONE,
+            DVec2::new(-1.0, 1.0),
+        ],
+        "none",
+    );
+    f.text(DVec2::new(0.0, 0.0), lang.pick("top", "topo"), Pen::Surface);
+    f.svg(480.0, &caption)
 }

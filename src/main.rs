@@ -319,6 +319,15 @@ enum Study {
         #[arg(long, value_enum, default_value_t = cli::study::TableFormat::Text)]
         format: cli::study::TableFormat,
     },
+    /// A hemicube's cells coloured by their delta form factor, as an SVG figure.
+    Hemicube {
+        /// Cells per side of the top face (even, 2 to 4096; a figure is legible to about 64).
+        #[arg(long, default_value_t = 16)]
+        resolution: usize,
+        /// The SVG file to write.
+        #[arg(long, value_name = "FILE.svg")]
+        svg: std::path::PathBuf,
+    },
     /// Every family: a CSV and an SVG chart each, into a folder.
     All {
         /// The folder to write (created if missing).
@@ -520,6 +529,9 @@ fn main() -> ExitCode {
         Command::Study {
             what: Study::All { out, quick },
         } => cli::study::all(&out, quick),
+        Command::Study {
+            what: Study::Hemicube { resolution, svg },
+        } => cli::study::hemicube(resolution, &svg, lang),
         Command::Study {
             what:
                 Study::RadiosityRoom {

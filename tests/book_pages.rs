@@ -136,3 +136,21 @@ fn no_page_holds_a_control_character() {
         }
     }
 }
+
+/// The hemicube figure of the radiosity chapter is what `luz study hemicube --resolution 16`
+/// draws (regenerate with `LUZ_BLESS=1`).
+#[test]
+fn the_hemicube_figure_matches_the_library() {
+    let h = luz::radiosity::hemicube::Hemicube::new(16).unwrap();
+    let want = luz::figure::hemicube_cells(&h, Lang::En);
+    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("book/src/images/hemicube.svg");
+    if std::env::var_os("LUZ_BLESS").is_some() {
+        std::fs::write(&p, &want).unwrap();
+    }
+    assert_eq!(
+        std::fs::read_to_string(&p).ok().as_deref(),
+        Some(want.as_str()),
+        "{} differs from the library's: run LUZ_BLESS=1 cargo test --test book_pages",
+        p.display()
+    );
+}

@@ -257,3 +257,25 @@ pub fn advise(
         TableFormat::Csv => table.to_csv(false),
     })
 }
+
+/// `luz study hemicube --svg F.svg`: the cells of a hemicube of `resolution`, coloured by ΔF.
+pub fn hemicube(
+    resolution: usize,
+    svg: &std::path::Path,
+    lang: luz::report::Lang,
+) -> Result<String, Failure> {
+    if !svg
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("svg"))
+    {
+        return Err(Failure::new(
+            format!("--svg {}: the figure is an SVG file (.svg)", svg.display()),
+            format!("--svg {}: a figura é um arquivo SVG (.svg)", svg.display()),
+        ));
+    }
+    let out = OutputFile::check("--svg", svg)?;
+    let h = luz::radiosity::hemicube::Hemicube::new(resolution)
+        .map_err(|e| Failure::by(|l| format!("--resolution {resolution}: {}", e.message(l))))?;
+    write_atomically(&out, luz::figure::hemicube_cells(&h, lang).as_bytes())?;
+    Ok(String::new())
+}

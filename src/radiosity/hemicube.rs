@@ -196,6 +196,28 @@ impl Hemicube {
         self.n
     }
 
+    /// The top face's N × N deltas, row-major from (−1, −1), scaled so that all the cells'
+    /// sum to 1.
+    ///
+    /// ```
+    /// # use luz::radiosity::hemicube::Hemicube;
+    /// let h = Hemicube::new(8)?;
+    /// let total: f64 = h.top_deltas().iter().sum::<f64>() + 4.0 * h.side_deltas().iter().sum::<f64>();
+    /// assert!((total - 1.0).abs() < 1e-12);
+    /// # Ok::<(), luz::Error>(())
+    /// ```
+    #[must_use]
+    pub fn top_deltas(&self) -> &[f64] {
+        &self.top
+    }
+
+    /// One side face's deltas (the four are alike): N/2 rows of height from the horizon up, N
+    /// columns, scaled as [`Hemicube::top_deltas`].
+    #[must_use]
+    pub fn side_deltas(&self) -> &[f64] {
+        &self.side
+    }
+
     /// The form factors from the differential area at `center` (unit `normal`) to each of the
     /// convex planar `polygons`, with occlusion: each cell goes to the nearest polygon through
     /// it, and to none if that polygon shows its back to `center` ([`faces`]). `skip` names a
