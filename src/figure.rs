@@ -1,7 +1,7 @@
 //! Figures of the geometric exercises, as SVG, drawn from a solution's own givens and answers
 //! (so a variant, or a `--set`, gets its own figure) with the library's functions: 6.5's path
 //! through the cube, 6.8's and 6.9's lamps, 6.11's N, L, R, V and H, 6.19's plane, 6.20's
-//! sphere with both roots and the chapter's point, 6.21's scan orders.
+//! sphere with both roots and the chapter's point, 6.21's scan orders, 6.22's two frusta.
 //!
 //! A figure is a plane drawing: 6.19 and 6.20 are exact cross-sections (the plane through the
 //! ray that holds the plane's normal, or the sphere's centre), 6.11 an oblique view of the
@@ -21,7 +21,9 @@ use glam::{DVec2, DVec3};
 use std::fmt::Write;
 
 /// The exercises that have a figure.
-pub const WITH_FIGURES: &[&str] = &["6.5", "6.8", "6.9", "6.11", "6.12", "6.19", "6.20", "6.21"];
+pub const WITH_FIGURES: &[&str] = &[
+    "6.5", "6.8", "6.9", "6.11", "6.12", "6.19", "6.20", "6.21", "6.22",
+];
 
 /// How a line is drawn.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -157,7 +159,8 @@ impl Figure {
             (left, right) = (need_l, need_r);
         }
         let scale = (width - left - right) / size.x.max(size.y * 1.2);
-        let height = (size.y * scale + 2.0 * margin + 24.0).ceil();
+        let lines: Vec<&str> = caption.lines().collect();
+        let height = (size.y * scale + 2.0 * margin + 6.0 + 18.0 * lines.len() as f64).ceil();
         let map = |p: DVec2| DVec2::new(left + (p.x - lo.x) * scale, margin + (hi.y - p.y) * scale);
         let mut out = format!(
             "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width:.0}\" height=\"{height:.0}\" viewBox=\"0 0 {width:.0} {height:.0}\" font-family=\"sans-serif\" font-size=\"14\">\n<defs>"
@@ -247,14 +250,16 @@ impl Figure {
                 );
             }
         }
-        let _ = writeln!(
-            out,
-            "<text x=\"{:.1}\" y=\"{:.1}\" fill=\"#333\" text-anchor=\"middle\">{}</text>\n</svg>",
-            width / 2.0,
-            height - 12.0,
-            escape(caption)
-        );
-        out
+        for (k, line) in lines.iter().enumerate() {
+            let _ = writeln!(
+                out,
+                "<text x=\"{:.1}\" y=\"{:.1}\" fill=\"#333\" text-anchor=\"middle\">{}</text>",
+                width / 2.0,
+                height - 12.0 - 18.0 * (lines.len() - 1 - k) as f64,
+                escape(line)
+            );
+        }
+        out + "</svg>\n"
     }
 }
 
@@ -313,6 +318,7 @@ pub fn exercise_figure(s: &Solution, lang: Lang) -> Option<String> {
         "6.19" => plane(s, lang),
         "6.20" => sphere(s, lang),
         "6.21" => scan_orders(s, lang),
+        "6.22" => frusta(s, lang),
         _ => None,
     }
 }
@@ -730,6 +736,78 @@ fn scan_orders(s: &Solution, lang: Lang) -> Option<String> {
         lang.num_to(rows("triangle", 1)?, 3)
     );
     Some(f.svg(560.0, &caption))
+}
+
+/// 6.22: the eye's and the light's frusta seen from above (x to the right, z towards the
+/// reader), out to a little beyond their targets, and the point each of them sees.
+fn frusta(s: &Solution, lang: Lang) -> Option<String> {
+    let plan = |p: DVec3| DVec2::new(p.x, -p.z);
+    let point = vec3(s, "point")?;
+    let mut f = Figure::new();
+    for (pos, target, fov, size, pen, name) in [
+        (
+            "eye",
+            "eye_target",
+            "eye_fov",
+            "eye_size",
+            Pen::Ray,
+            lang.pick("eye", "olho"),
+        ),
+        (
+            "light",
+            "light_target",
+            "light_fov",
+            "map_size",
+            Pen::Answer,
+            lang.pick("light", "luz"),
+        ),
+    ] {
+        let (p, t) = (vec3(s, pos)?, vec3(s, target)?);
+        let size = given(s, size)?;
+        let aspect = size.first()? / size.get(1)?;
+        let forward = (t - p).try_normalize()?;
+        let right = forward.cross(DVec3::Y).try_normalize()?;
+        let up = right.cross(forward);
+        let tv = (number(s, fov)?.to_radians() / 2.0).tan();
+        let th = tv * aspect;
+        let reach = 1.4 * (t - p).length();
+        let corners: Vec<DVec2> = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]
+            .iter()
+            .map(|&(a, b)| plan(p + reach * (forward + a * th * right + b * tv * up)))
+            .collect();
+        for c in &corners {
+            f.line(plan(p), *c, Pen::Guide);
+        }
+        for k in 0..4 {
+            f.line(corners[k], corners[(k + 1) % 4], pen);
+        }
+        f.line(plan(p), plan(point), pen);
+        f.dot(plan(p), pen);
+        f.text(plan(p) + DVec2::new(0.0, -0.6), name, pen);
+    }
+    f.dot(plan(point), Pen::Wrong);
+    let pm = answer(s, "p_map")?;
+    let pi = answer(s, "p_image")?;
+    let xy = |v: &Value| match v {
+        Value::Vector(v) if v.len() >= 2 => Some(format!(
+            "({}{}{})",
+            lang.num_to(v[0], 4),
+            lang.list_separator(),
+            lang.num_to(v[1], 4)
+        )),
+        _ => None,
+    };
+    f.text(plan(point) + DVec2::new(0.0, 0.4), "P", Pen::Wrong);
+    let caption = format!(
+        "{}\np_I = {}, p_M = {}",
+        lang.pick(
+            "Exercise 6.22, from above: the eye's and the light's frusta",
+            "Exercício 6.22, visto de cima: os troncos do olho e da luz"
+        ),
+        xy(pi)?,
+        xy(pm)?
+    );
+    Some(f.svg(520.0, &caption))
 }
 
 /// A hemicube's cells coloured by their delta form factor (darker is larger), the top face in

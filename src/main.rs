@@ -41,7 +41,7 @@ enum Command {
         #[arg(long = "set", value_name = "NAME=VALUE")]
         sets: Vec<String>,
         /// Also draw the exercise's figure to this SVG file (6.5, 6.8, 6.9, 6.11, 6.12, 6.19,
-        /// 6.20, 6.21), from the solution's numbers; one exercise at a time.
+        /// 6.20, 6.21, 6.22), from the solution's numbers; one exercise at a time.
         #[arg(long, value_name = "FILE.svg")]
         svg: Option<std::path::PathBuf>,
         #[command(flatten)]
