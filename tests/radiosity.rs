@@ -722,3 +722,55 @@ fn the_default_method_is_exact_in_the_unit_cube() {
         worst(&hemicube)
     );
 }
+
+/// The radiosity chapter's images cannot drift from the code: each is rendered again as
+/// `luz radiosity` renders it (the room's camera, 3 × 3 samples, the automatic exposure, the
+/// command's default solver and tolerances) and must be the committed PNG byte for byte.
+/// Regenerate with `luz radiosity exercises/rooms/unit-cube.json -o book/src/images/cube-radiosity.png`
+/// and `luz radiosity exercises/rooms/cornell-box.json --subdivision 12 --resolution 128 -o
+/// book/src/images/cornell-radiosity.png`.
+#[test]
+fn the_books_radiosity_images_are_what_the_code_renders() {
+    use luz::radiosity::solve::SolveOptions;
+    use luz::radiosity::{FormFactorMethod, RoomSpec, Solver};
+    let root = env!("CARGO_MANIFEST_DIR");
+    for (room, subdivision, resolution, image) in [
+        ("unit-cube", None, 64, "cube-radiosity"),
+        ("cornell-box", Some(12), 128, "cornell-radiosity"),
+    ] {
+        let text = std::fs::read_to_string(format!("{root}/exercises/rooms/{room}.json")).unwrap();
+        let mut spec = RoomSpec::from_json(&text).unwrap();
+        if let Some(s) = subdivision {
+            spec.subdivision = s;
+            for q in &mut spec.quads {
+                q.subdivision = None;
+            }
+        }
+        let room_built = spec.build().unwrap();
+        let method = room_built.accurate_method(4, resolution).unwrap();
+        if room == "unit-cube" {
+            assert!(
+                matches!(method, FormFactorMethod::Exact { .. }),
+                "nothing occludes in a cube"
+            );
+        }
+        let f = room_built.form_factors(method).unwrap();
+        let opts = SolveOptions {
+            tolerance: 1e-8,
+            max_iterations: 100_000,
+        };
+        let sol = room_built.solve(&f, Solver::GaussSeidel, &opts).unwrap();
+        let camera = room_built.camera.clone().unwrap();
+        let rendered = room_built
+            .render_antialiased(&room_built.vertex_radiosity(&sol.radiosity), &camera, 3)
+            .unwrap();
+        let png = rendered
+            .encode_png(room_built.auto_exposure(&sol.radiosity))
+            .unwrap();
+        let committed = std::fs::read(format!("{root}/book/src/images/{image}.png")).unwrap();
+        assert!(
+            png == committed,
+            "{image}.png differs from what the code renders; regenerate it"
+        );
+    }
+}

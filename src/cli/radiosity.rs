@@ -2,7 +2,7 @@
 
 use super::{Failure, Format, ImageFormat, OutputFile, write_atomically};
 use luz::radiosity::solve::SolveOptions;
-use luz::radiosity::{FormFactorMethod, Room, RoomSolution, RoomSpec, Solver};
+use luz::radiosity::{FormFactorMethod, Room, RoomSpec, Solver};
 use luz::report::Lang;
 use serde::Serialize;
 use std::fmt::Write;
@@ -133,18 +133,6 @@ fn check_matrix_memory(patches: usize, max_gib: Option<f64>) -> Result<(), Failu
     }))
 }
 
-/// The exposure that maps the brightest non-emitting patch to white.
-fn auto_exposure(room: &Room, sol: &RoomSolution) -> f64 {
-    let peak = room
-        .patches
-        .iter()
-        .zip(&sol.radiosity)
-        .filter(|(p, _)| p.emission.iter().all(|&e| e == 0.0))
-        .map(|(_, b)| b.iter().cloned().fold(0.0, f64::max))
-        .fold(0.0, f64::max);
-    if peak > 0.0 { 1.0 / peak } else { 1.0 }
-}
-
 /// Runs the command.
 pub fn run(a: &Args) -> Result<String, Failure> {
     let image_format = a.output.as_deref().map(ImageFormat::of).transpose()?;
@@ -199,7 +187,7 @@ pub fn run(a: &Args) -> Result<String, Failure> {
         let path = output.path();
         let exposure = match a.exposure {
             Some(e) => e,
-            None => auto_exposure(&room, &sol),
+            None => room.auto_exposure(&sol.radiosity),
         };
         let image =
             room.render_antialiased(&room.vertex_radiosity(&sol.radiosity), &camera, a.samples)?;

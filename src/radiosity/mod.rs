@@ -622,6 +622,31 @@ impl Room {
         location
     }
 
+    /// The exposure of a render that maps the brightest patch that emits nothing to white:
+    /// 1 / max B over those patches and channels (1 if they are all black), so that the lights
+    /// alone saturate. `patch_radiosity` is one B per patch, as [`RoomSolution::radiosity`].
+    ///
+    /// ```
+    /// use luz::radiosity::RoomSpec;
+    /// let spec = RoomSpec::from_json(r#"{ "subdivision": 1, "quads": [
+    ///   { "corners": [[0,0,0],[1,0,0],[1,1,0],[0,1,0]], "reflectance": 0.5 },
+    ///   { "corners": [[0,0,1],[0,1,1],[1,1,1],[1,0,1]], "reflectance": 0.0, "emission": 10 } ] }"#)?;
+    /// let room = spec.build()?;
+    /// assert_eq!(room.auto_exposure(&[[0.25, 0.5, 0.125], [10.0; 3]]), 2.0);
+    /// # Ok::<(), luz::Error>(())
+    /// ```
+    #[must_use]
+    pub fn auto_exposure(&self, patch_radiosity: &[[f64; 3]]) -> f64 {
+        let peak = self
+            .patches
+            .iter()
+            .zip(patch_radiosity)
+            .filter(|(p, _)| p.emission.iter().all(|&e| e == 0.0))
+            .map(|(_, b)| b.iter().copied().fold(0.0, f64::max))
+            .fold(0.0, f64::max);
+        if peak > 0.0 { 1.0 / peak } else { 1.0 }
+    }
+
     /// The radiosity at each vertex: the arithmetic mean of the patches around it (§6.4). The
     /// vertices of one quad are shared by its patches only, so each surface keeps its own
     /// values along a crease.
