@@ -760,7 +760,7 @@ fn the_books_radiosity_images_are_what_the_code_renders() {
             max_iterations: 100_000,
         };
         let sol = room_built.solve(&f, Solver::GaussSeidel, &opts).unwrap();
-        let camera = room_built.camera.clone().unwrap();
+        let camera = room_built.camera.unwrap();
         let rendered = room_built
             .render_antialiased(&room_built.vertex_radiosity(&sol.radiosity), &camera, 3)
             .unwrap();
