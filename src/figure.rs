@@ -73,6 +73,8 @@ enum Item {
 /// A drawing in world coordinates (x right, y up), scaled to fit when written.
 struct Figure {
     items: Vec<Item>,
+    /// The region to show, when not all of the items (a floor much larger than the drawing).
+    frame: Option<(DVec2, DVec2)>,
 }
 
 /// `text` with XML's special characters escaped.
@@ -84,7 +86,10 @@ fn escape(text: &str) -> String {
 
 impl Figure {
     fn new() -> Self {
-        Figure { items: Vec::new() }
+        Figure {
+            items: Vec::new(),
+            frame: None,
+        }
     }
 
     fn line(&mut self, a: DVec2, b: DVec2, pen: Pen) {
@@ -121,7 +126,11 @@ impl Figure {
     /// The SVG, `width` pixels wide (the height follows the drawing), with a caption line.
     fn svg(&self, width: f64, caption: &str) -> String {
         let (mut lo, mut hi) = (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY));
+        let framed = self.frame.is_some();
         let mut grow = |p: DVec2, r: f64| {
+            if framed {
+                return;
+            }
             lo = lo.min(p - r);
             hi = hi.max(p + r);
         };
@@ -135,6 +144,9 @@ impl Figure {
                 Item::Dot(p, _) | Item::Text(p, ..) => grow(*p, 0.0),
                 Item::Polygon(ps, ..) => ps.iter().for_each(|p| grow(*p, 0.0)),
             }
+        }
+        if let Some((a, b)) = self.frame {
+            (lo, hi) = (a, b);
         }
         // At least a third as tall as wide, so that a flat drawing keeps room for its labels.
         let tall = (hi.x - lo.x) / 3.0;
@@ -888,4 +900,112 @@ pub fn hemicube_cells(h: &crate::radiosity::hemicube::Hemicube, lang: Lang) -> S
     );
     f.text(DVec2::new(0.0, 0.0), lang.pick("top", "topo"), Pen::Surface);
     f.svg(480.0, &caption)
+}
+
+/// What a segment of a ray tree is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Branch {
+    /// The ray from the eye.
+    Primary,
+    /// A reflected ray.
+    Reflected,
+    /// A refracted ray.
+    Refracted,
+    /// A shadow ray that reaches its light.
+    Lit,
+    /// A shadow ray that is blocked.
+    Shadowed,
+}
+
+/// One segment of a pixel's ray tree, in world space, with its label.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Segment {
+    pub(crate) from: DVec3,
+    pub(crate) to: DVec3,
+    pub(crate) branch: Branch,
+    pub(crate) label: String,
+    /// The ray hit nothing: drawn as a stub leaving the scene.
+    pub(crate) escapes: bool,
+}
+
+/// An object's outline on the plan.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum Outline {
+    /// A sphere (or a torus's outer circle): centre and radius.
+    Circle(DVec3, f64),
+    /// A polygon (a triangle, a clipped plane's or quadric's box seen from above).
+    Polygon(Vec<DVec3>),
+}
+
+/// A pixel's ray tree over a plan of the scene: the view from above the camera (its right to
+/// the right, its forward up the page), centred on `eye` (the first hit), so that the primary
+/// ray comes up the page.
+pub(crate) struct RayTreePlan {
+    pub(crate) eye: DVec3,
+    pub(crate) right: DVec3,
+    pub(crate) forward: DVec3,
+    pub(crate) outlines: Vec<Outline>,
+    pub(crate) lights: Vec<DVec3>,
+    pub(crate) segments: Vec<Segment>,
+    /// Labels at points (the Fresnel weights at a transparent hit).
+    pub(crate) labels: Vec<(DVec3, String)>,
+    pub(crate) caption: String,
+}
+
+/// The ray tree's SVG: objects in grey, each segment coloured by its kind and labelled with its
+/// t (and weight), the lights as yellow dots.
+pub(crate) fn ray_tree_svg(plan: &RayTreePlan) -> String {
+    let at = |p: DVec3| {
+        DVec2::new(
+            (p - plan.eye).dot(plan.right),
+            (p - plan.eye).dot(plan.forward),
+        )
+    };
+    let mut f = Figure::new();
+    // Flat outlines first (a floor's box would hide the spheres above it), then the spheres.
+    for o in &plan.outlines {
+        if let Outline::Polygon(ps) = o {
+            f.polygon(ps.iter().map(|p| at(*p)).collect(), "#f7f7f7");
+        }
+    }
+    for o in &plan.outlines {
+        if let Outline::Circle(c, r) = o {
+            f.circle(at(*c), *r, Pen::Surface);
+        }
+    }
+    for l in &plan.lights {
+        f.dot(at(*l), Pen::Guide);
+    }
+    // Shown: the tree and the lights near it, not the whole floor.
+    let points: Vec<DVec2> = plan
+        .segments
+        .iter()
+        .flat_map(|s| [at(s.from), at(s.to)])
+        .chain(plan.lights.iter().map(|l| at(*l)))
+        .collect();
+    let lo = points
+        .iter()
+        .fold(DVec2::splat(f64::INFINITY), |a, p| a.min(*p));
+    let hi = points
+        .iter()
+        .fold(DVec2::splat(f64::NEG_INFINITY), |a, p| a.max(*p));
+    let pad = 0.15 * (hi - lo).max_element().max(1e-9);
+    f.frame = Some((lo - pad, hi + pad));
+    for s in &plan.segments {
+        let pen = match s.branch {
+            Branch::Primary | Branch::Refracted => Pen::Ray,
+            Branch::Reflected => Pen::Answer,
+            Branch::Lit => Pen::Guide,
+            Branch::Shadowed => Pen::Wrong,
+        };
+        let (a, b) = (at(s.from), at(s.to));
+        f.arrow(a, b, pen);
+        if !s.label.is_empty() {
+            f.text((a + b) / 2.0, s.label.clone(), pen);
+        }
+    }
+    for (p, text) in &plan.labels {
+        f.text(at(*p) + DVec2::new(0.0, 0.0), text.clone(), Pen::Surface);
+    }
+    f.svg(560.0, &plan.caption)
 }

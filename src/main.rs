@@ -204,6 +204,9 @@ enum Command {
         /// Explain the ray tree of pixel X,Y instead of rendering.
         #[arg(long, value_name = "X,Y")]
         explain: Option<String>,
+        /// With --explain: also draw the ray tree over a plan of the scene to this SVG file.
+        #[arg(long, value_name = "FILE.svg", requires = "explain")]
+        svg: Option<std::path::PathBuf>,
         #[command(flatten)]
         out: OutArgs,
     },
@@ -454,6 +457,7 @@ fn main() -> ExitCode {
             quiet,
             stats,
             explain,
+            svg,
             out,
         } => cli::trace::run(&cli::trace::Args {
             scene,
@@ -467,6 +471,7 @@ fn main() -> ExitCode {
             quiet,
             stats,
             explain,
+            svg,
             format: out.format(),
             lang,
         }),

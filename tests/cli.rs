@@ -1004,3 +1004,30 @@ fn solve_draws_the_figure_of_one_exercise() {
     assert!(!dir.join("fig.png").exists());
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn explain_draws_the_ray_tree_to_svg() {
+    let dir = std::env::temp_dir().join(format!("luz-tree-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let scene = format!(
+        "{}/exercises/scenes/glass-cube.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let svg = dir.join("tree.svg");
+    let text = stdout(&[
+        "trace",
+        &scene,
+        "--explain",
+        "256,256",
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(text.contains("refracted ray"));
+    assert!(std::fs::read_to_string(&svg).unwrap().starts_with("<svg"));
+    fails(
+        &["trace", &scene, "--svg", svg.to_str().unwrap()],
+        "--explain",
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

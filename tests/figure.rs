@@ -118,3 +118,50 @@ fn the_plane_figure_puts_the_hit_on_the_plane_and_the_chapters_point_off_it() {
         "the chapter's point lies off the plane"
     );
 }
+
+/// The ray tree's plan has one arrow per ray cast (the primary, each reflected, refracted and
+/// shadow ray), and the primary is labelled with the explanation's first t.
+#[test]
+fn the_ray_tree_plan_draws_every_ray_of_the_explanation() {
+    use luz::trace::scene::SceneSpec;
+    let root = env!("CARGO_MANIFEST_DIR");
+    for (scene, x, y) in [
+        ("four-spheres", 400, 400),
+        ("glass-cube", 256, 256),
+        ("quadrics", 100, 120),
+    ] {
+        let text =
+            std::fs::read_to_string(format!("{root}/exercises/scenes/{scene}.json")).unwrap();
+        let built = SceneSpec::from_json(&text).unwrap().build().unwrap();
+        let explained = built.explain(x, y, None, Lang::En).unwrap();
+        let rays = match &explained
+            .answers
+            .iter()
+            .find(|a| a.key == "rays")
+            .unwrap()
+            .value
+        {
+            luz::report::Value::Number(n) => *n as usize,
+            v => panic!("{v:?}"),
+        };
+        let svg = built.explain_svg(x, y, None, Lang::En).unwrap();
+        roxmltree::Document::parse(&svg).unwrap();
+        assert_eq!(svg.matches("marker-end=").count(), rays, "{scene}");
+        if let Some(hit) = explained.steps.iter().find(|s| s.text.starts_with("hit ")) {
+            let t: f64 = hit
+                .text
+                .split("t = ")
+                .nth(1)
+                .unwrap()
+                .split(',')
+                .next()
+                .unwrap()
+                .parse()
+                .unwrap();
+            assert!(
+                svg.contains(&format!("t = {}", Lang::En.num_to(t, 3))),
+                "{scene}"
+            );
+        }
+    }
+}

@@ -23,6 +23,8 @@ pub struct Args {
     pub quiet: bool,
     pub stats: bool,
     pub explain: Option<String>,
+    /// With `explain`: the SVG file of the ray tree's plan.
+    pub svg: Option<PathBuf>,
     pub format: Format,
     pub lang: Lang,
 }
@@ -106,6 +108,19 @@ pub fn run(a: &Args) -> Result<String, Failure> {
             "--explain imprime a árvore de raios de um pixel e não grava imagem: dê -o ou --explain, não ambos",
         ));
     }
+    let svg = a
+        .svg
+        .as_deref()
+        .map(|p| {
+            if !p.extension().is_some_and(|e| e.eq_ignore_ascii_case("svg")) {
+                return Err(Failure::new(
+                    format!("--svg {}: the figure is an SVG file (.svg)", p.display()),
+                    format!("--svg {}: a figura é um arquivo SVG (.svg)", p.display()),
+                ));
+            }
+            OutputFile::check("--svg", p)
+        })
+        .transpose()?;
     let image_format = a.output.as_deref().map(ImageFormat::of).transpose()?;
     let output = a
         .output
@@ -130,6 +145,9 @@ pub fn run(a: &Args) -> Result<String, Failure> {
     if let Some(p) = &a.explain {
         let (x, y) = parse_pixel(p)?;
         let s = scene.explain(x, y, a.depth, a.lang)?;
+        if let Some(out) = &svg {
+            write_atomically(out, scene.explain_svg(x, y, a.depth, a.lang)?.as_bytes())?;
+        }
         let bold = a.format == Format::Text && std::io::stdout().is_terminal();
         return Ok(render(&[s], a.format, a.lang, bold)?);
     }
