@@ -358,6 +358,9 @@ enum Study {
         /// Output format.
         #[arg(long, value_enum, default_value_t = Format::Text)]
         format: Format,
+        /// Also chart the seconds and the matrix memory against the patch count to this SVG.
+        #[arg(long, value_name = "FILE.svg")]
+        chart: Option<std::path::PathBuf>,
     },
     /// Ray–sphere (three methods, f32 and f64), ray–triangle (two) and ray–quadric: median ns
     /// per test and the verdicts on the stress cases.
@@ -545,8 +548,16 @@ fn main() -> ExitCode {
                     resolutions,
                     reps,
                     format,
+                    chart,
                 },
-        } => cli::study::radiosity(&room, &subdivisions, &resolutions, reps as usize, format),
+        } => cli::study::radiosity(
+            &room,
+            &subdivisions,
+            &resolutions,
+            reps as usize,
+            format,
+            chart.as_deref(),
+        ),
         Command::Radiosity {
             room,
             form_factors,

@@ -76,8 +76,20 @@ pub fn radiosity(
     resolutions: &[usize],
     reps: usize,
     format: Format,
+    chart_path: Option<&std::path::Path>,
 ) -> Result<String, Failure> {
     use luz::radiosity::{FormFactorMethod, RoomSpec};
+    if let Some(p) = chart_path
+        && !p.extension().is_some_and(|e| e.eq_ignore_ascii_case("svg"))
+    {
+        return Err(Failure::new(
+            format!("--chart {}: the chart is an SVG file (.svg)", p.display()),
+            format!("--chart {}: o gráfico é um arquivo SVG (.svg)", p.display()),
+        ));
+    }
+    let chart_file = chart_path
+        .map(|p| OutputFile::check("--chart", p))
+        .transpose()?;
     let text = super::read_input(
         ("room file", "o arquivo da sala"),
         room,
@@ -90,6 +102,12 @@ pub fn radiosity(
         .collect();
     let rows = luz::study::study_radiosity(&spec, subdivisions, &methods, reps)
         .map_err(|e| Failure::in_file(room, e))?;
+    if let Some(file) = chart_file {
+        write_atomically(
+            &file,
+            chart(&luz::study::radiosity_room_table(&rows))?.as_bytes(),
+        )?;
+    }
     if format == Format::Json {
         return Ok(serde_json::to_string_pretty(&rows)? + "\n");
     }

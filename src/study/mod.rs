@@ -826,3 +826,74 @@ pub fn study_radiosity(
     }
     Ok(rows)
 }
+
+/// [`study_radiosity`]'s rows as a table with two charts: the seconds of the form factors and of
+/// Gauss–Seidel against the patch count, and the form-factor matrix's memory (8 n² bytes, its
+/// n × n f64 entries, the largest allocation of a solve) against it, both on log–log axes
+/// (`luz study radiosity-room --chart F.svg`).
+///
+/// ```
+/// use luz::radiosity::{FormFactorMethod, RoomSpec};
+/// let spec = RoomSpec::from_json(r#"{ "subdivision": 1, "quads": [
+///   { "corners": [[0,0,0],[1,0,0],[1,1,0],[0,1,0]], "reflectance": 0.5, "emission": 1 },
+///   { "corners": [[0,0,1],[0,1,1],[1,1,1],[1,0,1]], "reflectance": 0.5 } ] }"#)?;
+/// let rows = luz::study::study_radiosity(&spec, &[1, 2], &[FormFactorMethod::Hemicube { resolution: 8 }], 1)?;
+/// let t = luz::study::radiosity_room_table(&rows);
+/// assert_eq!(t.numbers("matrix_mib").iter().filter(|x| x.is_finite()).count(), 2);
+/// assert_eq!(t.numbers("matrix_mib")[5], 8.0 * 64.0 / (1u64 << 20) as f64); // 8 patches
+/// # Ok::<(), luz::Error>(())
+/// ```
+#[must_use]
+pub fn radiosity_room_table(rows: &[RadiosityRow]) -> table::Table {
+    use table::{Chart, Table, accuracy, label, timing};
+    let mut t = Table::new(
+        "radiosity_room",
+        "a room's form factors and solve: seconds and matrix memory against patches",
+        vec![
+            label("part"),
+            accuracy("patches"),
+            timing("seconds"),
+            accuracy("matrix_mib"),
+        ],
+    );
+    let mut seen = Vec::new();
+    for r in rows {
+        let n = r.patches as f64;
+        t.push(vec![
+            format!("form factors, {}", r.form_factors).into(),
+            n.into(),
+            r.seconds_form_factors.into(),
+            f64::NAN.into(),
+        ]);
+        if let Some(gs) = r.solvers.iter().find(|s| s.solver == "gauss-seidel") {
+            t.push(vec![
+                format!("gauss-seidel, {}", r.form_factors).into(),
+                n.into(),
+                gs.seconds.into(),
+                f64::NAN.into(),
+            ]);
+        }
+        if !seen.contains(&r.patches) {
+            seen.push(r.patches);
+            t.push(vec![
+                "matrix".into(),
+                n.into(),
+                f64::NAN.into(),
+                (8.0 * n * n / (1u64 << 20) as f64).into(),
+            ]);
+        }
+    }
+    t.charts.push(
+        Chart::new("seconds against patches", "patches", "seconds", &["part"]).log(true, true),
+    );
+    t.charts.push(
+        Chart::new(
+            "form-factor matrix (MiB) against patches",
+            "patches",
+            "matrix_mib",
+            &["part"],
+        )
+        .log(true, true),
+    );
+    t
+}
