@@ -495,37 +495,37 @@ fn main() -> ExitCode {
                     reps,
                     format,
                 },
-        } => cli::study::intersect(batch as usize, reps as usize, format),
+        } => cli::study::intersect(batch as usize, reps as usize, format, lang),
         Command::Study {
             what: Study::Fresnel(a),
-        } => cli::study::family("fresnel", a.format, a.chart.as_deref(), a.quick),
+        } => cli::study::family("fresnel", a.format, a.chart.as_deref(), a.quick, lang),
         Command::Study {
             what: Study::Local(a),
-        } => cli::study::family("local", a.format, a.chart.as_deref(), a.quick),
+        } => cli::study::family("local", a.format, a.chart.as_deref(), a.quick, lang),
         Command::Study {
             what: Study::Sphere(a),
-        } => cli::study::family("sphere", a.format, a.chart.as_deref(), a.quick),
+        } => cli::study::family("sphere", a.format, a.chart.as_deref(), a.quick, lang),
         Command::Study {
             what: Study::Triangle(a),
-        } => cli::study::family("triangle", a.format, a.chart.as_deref(), a.quick),
+        } => cli::study::family("triangle", a.format, a.chart.as_deref(), a.quick, lang),
         Command::Study {
             what: Study::Quadric(a),
-        } => cli::study::family("quadric", a.format, a.chart.as_deref(), a.quick),
+        } => cli::study::family("quadric", a.format, a.chart.as_deref(), a.quick, lang),
         Command::Study {
             what: Study::Implicit(a),
-        } => cli::study::family("implicit", a.format, a.chart.as_deref(), a.quick),
+        } => cli::study::family("implicit", a.format, a.chart.as_deref(), a.quick, lang),
         Command::Study {
             what: Study::Radiosity(a),
-        } => cli::study::family("radiosity", a.format, a.chart.as_deref(), a.quick),
+        } => cli::study::family("radiosity", a.format, a.chart.as_deref(), a.quick, lang),
         Command::Study {
             what: Study::Shading(a),
-        } => cli::study::family("shading", a.format, a.chart.as_deref(), a.quick),
+        } => cli::study::family("shading", a.format, a.chart.as_deref(), a.quick, lang),
         Command::Study {
             what: Study::Shadows(a),
-        } => cli::study::family("shadows", a.format, a.chart.as_deref(), a.quick),
+        } => cli::study::family("shadows", a.format, a.chart.as_deref(), a.quick, lang),
         Command::Study {
             what: Study::Tracer(a),
-        } => cli::study::family("tracer", a.format, a.chart.as_deref(), a.quick),
+        } => cli::study::family("tracer", a.format, a.chart.as_deref(), a.quick, lang),
         Command::Study {
             what:
                 Study::Advise {
@@ -533,10 +533,10 @@ fn main() -> ExitCode {
                     tolerance,
                     format,
                 },
-        } => cli::study::advise(&scene, tolerance, format),
+        } => cli::study::advise(&scene, tolerance, format, lang),
         Command::Study {
             what: Study::All { out, quick },
-        } => cli::study::all(&out, quick),
+        } => cli::study::all(&out, quick, lang),
         Command::Study {
             what: Study::Hemicube { resolution, svg },
         } => cli::study::hemicube(resolution, &svg, lang),
@@ -557,6 +557,7 @@ fn main() -> ExitCode {
             reps as usize,
             format,
             chart.as_deref(),
+            lang,
         ),
         Command::Radiosity {
             room,

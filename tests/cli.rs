@@ -1031,3 +1031,48 @@ fn explain_draws_the_ray_tree_to_svg() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// `luz study` tables and findings speak the user's language and never print e-notation: the
+/// decimal comma and words in Portuguese, powers of ten as `× 10⁻¹⁵` in both.
+#[test]
+fn study_tables_speak_the_users_language_without_e_notation() {
+    let e_notation = |t: &str| {
+        t.split(|c: char| c.is_whitespace() || c == '(' || c == ',')
+            .any(|w| {
+                let w = w.trim_end_matches([')', ';', ':']);
+                w.contains('e')
+                    && w.split_once('e').is_some_and(|(m, x)| {
+                        !m.is_empty()
+                            && m.chars()
+                                .all(|c| c.is_ascii_digit() || c == '.' || c == '-')
+                            && x.trim_start_matches(['-', '+']).parse::<u32>().is_ok()
+                    })
+            })
+    };
+    for family in ["fresnel", "triangle"] {
+        let en = stdout(&["study", family, "--quick"]);
+        let pt = stdout(&["--lang", "pt", "study", family, "--quick"]);
+        assert!(!e_notation(&en) && !e_notation(&pt), "{family}: e-notation");
+        assert!(pt.contains(" × 10⁻") || family == "triangle", "{pt}");
+        for english in [" per ", " against ", "fastest", " the "] {
+            assert!(
+                !pt.contains(english),
+                "{family}: {english:?} in Portuguese:\n{pt}"
+            );
+        }
+    }
+    let pt = stdout(&[
+        "--lang",
+        "pt",
+        "study",
+        "intersect",
+        "--batch",
+        "8",
+        "--reps",
+        "3",
+    ]);
+    assert!(
+        pt.contains("Casos:") && !pt.contains("Cases:") && !e_notation(&pt),
+        "{pt}"
+    );
+}

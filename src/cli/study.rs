@@ -1,37 +1,52 @@
 //! `luz study intersect`: speed against accuracy of the intersection methods.
 
 use super::{Failure, Format, OutputFile, write_atomically};
+use luz::report::Lang;
 use luz::study::table::Table;
 use luz::study::{CASES, IntersectStudy, Verdict, study_intersect};
 use std::fmt::Write;
 
 /// Runs the study and formats it.
-pub fn intersect(batch: usize, reps: usize, format: Format) -> Result<String, Failure> {
+pub fn intersect(batch: usize, reps: usize, format: Format, lang: Lang) -> Result<String, Failure> {
     let study = study_intersect(batch, reps);
     match format {
         Format::Json => Ok(serde_json::to_string_pretty(&study)? + "\n"),
-        Format::Text => Ok(text(&study)),
+        Format::Text => Ok(text(&study, lang)),
     }
 }
 
-fn verdict(v: &Verdict) -> String {
+fn verdict(v: &Verdict, l: Lang) -> String {
     match v {
         Verdict::Correct { relative_error } if *relative_error == 0.0 => "ok".into(),
-        Verdict::Correct { relative_error } => format!("ok {relative_error:.0e}"),
-        Verdict::WrongRoot { relative_error } => format!("WRONG {relative_error:.1e}"),
-        Verdict::FalseHit => "FALSE HIT".into(),
-        Verdict::FalseMiss => "FALSE MISS".into(),
+        Verdict::Correct { relative_error } => format!("ok {}", l.num_to(*relative_error, 1)),
+        Verdict::WrongRoot { relative_error } => format!(
+            "{} {}",
+            l.pick("WRONG", "ERRADO"),
+            l.num_to(*relative_error, 2)
+        ),
+        Verdict::FalseHit => l.pick("FALSE HIT", "FALSO ACERTO").into(),
+        Verdict::FalseMiss => l.pick("FALSE MISS", "FALSA FALHA").into(),
         Verdict::Cracks { count, of } => format!("{count}/{of}"),
     }
 }
 
-fn text(study: &IntersectStudy) -> String {
+fn text(study: &IntersectStudy, lang: Lang) -> String {
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "Intersection methods: median ns per test ({} rays × {} timed batches, after a warm-up),\n\
-         and the verdict on each stress case (relative error of t where there is a hit).\n",
-        study.batch, study.reps
+        "{}\n",
+        match lang {
+            Lang::En => format!(
+                "Intersection methods: median ns per test ({} rays × {} timed batches, after a warm-up),\n\
+                 and the verdict on each stress case (relative error of t where there is a hit).",
+                study.batch, study.reps
+            ),
+            Lang::Pt => format!(
+                "Métodos de interseção: mediana de ns por teste ({} raios × {} lotes cronometrados, após um aquecimento),\n\
+                 e o veredito em cada caso de estresse (erro relativo de t onde há interseção).",
+                study.batch, study.reps
+            ),
+        }
     );
     for family in ["sphere", "triangle", "quadric"] {
         let rows: Vec<_> = study.rows.iter().filter(|r| r.family == family).collect();
@@ -45,25 +60,30 @@ fn text(study: &IntersectStudy) -> String {
         for r in rows {
             let _ = write!(
                 out,
-                "{:<16} {:>4} {:>9.2}",
-                r.method, r.precision, r.ns_per_test
+                "{:<16} {:>4} {:>9}",
+                r.method,
+                r.precision,
+                lang.num_to(r.ns_per_test, 4)
             );
             for c in &r.cases {
-                let _ = write!(out, " {:>13}", verdict(&c.verdict));
+                let _ = write!(out, " {:>13}", verdict(&c.verdict, lang));
             }
             let _ = writeln!(out);
         }
         let _ = writeln!(out);
     }
-    if let Some(ratio) = study.ratio("robust", "naive", "f64") {
-        let _ = writeln!(out, "robust / naive (f64): {ratio:.2}×");
+    for precision in ["f64", "f32"] {
+        if let Some(ratio) = study.ratio("robust", "naive", precision) {
+            let _ = writeln!(
+                out,
+                "robust / naive ({precision}): {}×",
+                lang.num_to(ratio, 3)
+            );
+        }
     }
-    if let Some(ratio) = study.ratio("robust", "naive", "f32") {
-        let _ = writeln!(out, "robust / naive (f32): {ratio:.2}×");
-    }
-    let _ = writeln!(out, "\nCases:");
-    for (name, what) in CASES {
-        let _ = writeln!(out, "  {name:<14} {what}");
+    let _ = writeln!(out, "\n{}", lang.pick("Cases:", "Casos:"));
+    for (name, en, pt) in CASES {
+        let _ = writeln!(out, "  {name:<14} {}", lang.pick(en, pt));
     }
     out
 }
@@ -77,6 +97,7 @@ pub fn radiosity(
     reps: usize,
     format: Format,
     chart_path: Option<&std::path::Path>,
+    lang: Lang,
 ) -> Result<String, Failure> {
     use luz::radiosity::{FormFactorMethod, RoomSpec};
     if let Some(p) = chart_path
@@ -112,29 +133,46 @@ pub fn radiosity(
         return Ok(serde_json::to_string_pretty(&rows)? + "\n");
     }
     let mut out = String::new();
+    let threads = rayon::current_num_threads();
     let _ = writeln!(
         out,
-        "Radiosity of {}: median wall-clock seconds of {reps} run(s), {} threads\n",
-        room.display(),
-        rayon::current_num_threads()
+        "{}\n",
+        match lang {
+            Lang::En => format!(
+                "Radiosity of {}: median wall-clock seconds of {reps} run(s), {threads} threads",
+                room.display()
+            ),
+            Lang::Pt => format!(
+                "Radiosidade de {}: mediana dos segundos de relógio de {reps} execução(ões), {threads} linhas de execução",
+                room.display()
+            ),
+        }
     );
+    let fixed = |x: f64| {
+        let t = format!("{x:.3}");
+        if lang == Lang::Pt {
+            t.replace('.', ",")
+        } else {
+            t
+        }
+    };
     let _ = writeln!(
         out,
         "{:>11} {:>8} {:<14} {:>10} {:>22} {:>22} {:>22}",
-        "subdivision",
-        "patches",
-        "form factors",
-        "seconds",
-        "jacobi s (sweeps)",
-        "gauss-seidel s (sweeps)",
-        "progressive s (shots)"
+        lang.pick("subdivision", "subdivisão"),
+        lang.pick("patches", "retalhos"),
+        lang.pick("form factors", "fatores de forma"),
+        lang.pick("seconds", "segundos"),
+        lang.pick("jacobi s (sweeps)", "jacobi s (varreduras)"),
+        lang.pick("gauss-seidel s (sweeps)", "gauss-seidel s (varreduras)"),
+        lang.pick("progressive s (shots)", "progressivo s (disparos)")
     );
     for r in &rows {
         let cell = |k: usize| {
             let s = &r.solvers[k];
             format!(
-                "{:.3} ({})",
-                s.seconds,
+                "{} ({})",
+                fixed(s.seconds),
                 s.iterations
                     .iter()
                     .map(|i| i.to_string())
@@ -144,11 +182,11 @@ pub fn radiosity(
         };
         let _ = writeln!(
             out,
-            "{:>11} {:>8} {:<14} {:>10.3} {:>22} {:>22} {:>22}",
+            "{:>11} {:>8} {:<14} {:>10} {:>22} {:>22} {:>22}",
             r.subdivision,
             r.patches,
             r.form_factors,
-            r.seconds_form_factors,
+            fixed(r.seconds_form_factors),
             cell(0),
             cell(1),
             cell(2)
@@ -193,6 +231,7 @@ pub fn family(
     format: TableFormat,
     chart_path: Option<&std::path::Path>,
     quick: bool,
+    lang: Lang,
 ) -> Result<String, Failure> {
     if let Some(p) = chart_path
         && !p.extension().is_some_and(|e| e.eq_ignore_ascii_case("svg"))
@@ -210,14 +249,14 @@ pub fn family(
         write_atomically(&file, chart(&table)?.as_bytes())?;
     }
     Ok(match format {
-        TableFormat::Text => table.to_text(),
+        TableFormat::Text => table.to_text(lang),
         TableFormat::Json => serde_json::to_string_pretty(&table)? + "\n",
         TableFormat::Csv => table.to_csv(false),
     })
 }
 
 /// `luz study all --out DIR`: FAMILY.csv and FAMILY.svg for every family.
-pub fn all(out: &std::path::Path, quick: bool) -> Result<String, Failure> {
+pub fn all(out: &std::path::Path, quick: bool, lang: Lang) -> Result<String, Failure> {
     std::fs::create_dir_all(out).map_err(|e| {
         let why = luz::report::messages::io_problem(&e);
         Failure::by(|l| {
@@ -243,9 +282,13 @@ pub fn all(out: &std::path::Path, quick: bool) -> Result<String, Failure> {
         let table = (f.run)(luz::study::repetitions(quick));
         write_atomically(csv, table.to_csv(false).as_bytes())?;
         write_atomically(svg, chart(&table)?.as_bytes())?;
-        summary += &format!("{:<10} {}\n", f.name, f.what);
+        summary += &format!(
+            "{:<10} {}\n",
+            f.name,
+            lang.pick(table.title, table.title_pt)
+        );
         for finding in &table.findings {
-            summary += &format!("           - {finding}\n");
+            summary += &format!("           - {}\n", finding.get(lang));
         }
     }
     Ok(summary)
@@ -256,6 +299,7 @@ pub fn advise(
     scene: &std::path::Path,
     tolerance: f64,
     format: TableFormat,
+    lang: Lang,
 ) -> Result<String, Failure> {
     super::positive_flag("--tolerance", tolerance)?;
     let text = super::read_input(
@@ -270,7 +314,7 @@ pub fn advise(
         .map_err(|e| Failure::in_file(scene, e))?;
     let table = luz::study::advise::advise(&spec, tolerance, luz::study::repetitions(true));
     Ok(match format {
-        TableFormat::Text => table.to_text(),
+        TableFormat::Text => table.to_text(lang),
         TableFormat::Json => serde_json::to_string_pretty(&table)? + "\n",
         TableFormat::Csv => table.to_csv(false),
     })

@@ -6,7 +6,8 @@
 //! half a unit in the third significant figure, never 0); the known mistakes
 //! ([`crate::solver::mistakes`]) are 0 % answers whose feedback names the mistake; the worked
 //! solution is the general feedback. Numbers use the decimal point and no exponent in every
-//! language (Moodle reads them so); the texts are in the quiz's language.
+//! language (Moodle reads them so); the texts are in the quiz's language, their HTML in CDATA
+//! sections as Moodle's own export writes it.
 //!
 //! ```
 //! use luz::quiz::{variants, moodle::moodle_xml};
@@ -44,6 +45,19 @@ pub fn xml_escape(text: &str) -> String {
     }
     out.push_str(&text[start..]);
     out
+}
+
+/// HTML as the content of a Moodle `<text>` element: a CDATA section (as Moodle's own export
+/// writes it), with any `]]>` in it split across two sections.
+///
+/// ```
+/// use luz::quiz::moodle::cdata;
+/// assert_eq!(cdata("<p>a</p>"), "<![CDATA[<p>a</p>]]>");
+/// assert_eq!(cdata("x]]>y"), "<![CDATA[x]]]]><![CDATA[>y]]>");
+/// ```
+#[must_use]
+pub fn cdata(html: &str) -> String {
+    format!("<![CDATA[{}]]>", html.replace("]]>", "]]]]><![CDATA[>"))
 }
 
 /// One number a question grades.
@@ -189,13 +203,13 @@ fn numerical(v: &Variant, g: &Graded, lang: Lang) -> String {
     let mut q = format!(
         "  <question type=\"numerical\">\n    <name><text>{}</text></name>\n    <questiontext format=\"html\"><text>{}</text></questiontext>\n    <generalfeedback format=\"html\"><text>{}</text></generalfeedback>\n    <defaultgrade>1</defaultgrade>\n    <penalty>0.3333333</penalty>\n    <hidden>0</hidden>\n",
         xml_escape(&question_name(v, lang)),
-        xml_escape(&format!(
+        cdata(&format!(
             "{}<p>{}{}:</p>",
             statement_html(v, lang),
             xml_escape(&g.prompt),
             xml_escape(&unit_suffix(&g.unit, lang))
         )),
-        xml_escape(&solution_html(&v.solution, lang)),
+        cdata(&solution_html(&v.solution, lang)),
     );
     let answer = |fraction: u32, x: f64, feedback: &str| {
         format!(
@@ -250,8 +264,8 @@ fn cloze(v: &Variant, parts: &[Graded], lang: Lang) -> String {
     format!(
         "  <question type=\"cloze\">\n    <name><text>{}</text></name>\n    <questiontext format=\"html\"><text>{}</text></questiontext>\n    <generalfeedback format=\"html\"><text>{}</text></generalfeedback>\n    <penalty>0.3333333</penalty>\n    <hidden>0</hidden>\n  </question>\n",
         xml_escape(&question_name(v, lang)),
-        xml_escape(&text),
-        xml_escape(&solution_html(&v.solution, lang)),
+        cdata(&text),
+        cdata(&solution_html(&v.solution, lang)),
     )
 }
 
@@ -261,9 +275,9 @@ fn essay(v: &Variant, lang: Lang) -> String {
     format!(
         "  <question type=\"essay\">\n    <name><text>{}</text></name>\n    <questiontext format=\"html\"><text>{}</text></questiontext>\n    <generalfeedback format=\"html\"><text>{}</text></generalfeedback>\n    <defaultgrade>1</defaultgrade>\n    <penalty>0</penalty>\n    <hidden>0</hidden>\n    <responseformat>editor</responseformat>\n    <responsefieldlines>10</responsefieldlines>\n    <graderinfo format=\"html\"><text>{}</text></graderinfo>\n  </question>\n",
         xml_escape(&question_name(v, lang)),
-        xml_escape(&statement_html(v, lang)),
-        xml_escape(&solution_html(&v.solution, lang)),
-        xml_escape(&solution_html(&v.solution, lang)),
+        cdata(&statement_html(v, lang)),
+        cdata(&solution_html(&v.solution, lang)),
+        cdata(&solution_html(&v.solution, lang)),
     )
 }
 

@@ -4,6 +4,7 @@
 //! charts (the sphere, triangle and implicit families, run here).
 
 use super::table::{Cell, Table, accuracy, label, timing};
+use crate::report::{Lang, Texts};
 use crate::trace::scene::{ObjectSpec, SceneSpec};
 
 /// The advice for every object of `spec` at `tolerance` (relative to the object's size), with
@@ -23,7 +24,10 @@ use crate::trace::scene::{ObjectSpec, SceneSpec};
 pub fn advise(spec: &SceneSpec, tolerance: f64, reps: usize) -> Table {
     let mut t = Table::new(
         "advise",
-        "the cheapest method and precision within the tolerance, object by object",
+        [
+            "the cheapest method and precision within the tolerance, object by object",
+            "o método e a precisão mais baratos dentro da tolerância, objeto por objeto",
+        ],
         vec![
             accuracy("object"),
             label("kind"),
@@ -174,10 +178,22 @@ pub fn advise(spec: &SceneSpec, tolerance: f64, reps: usize) -> Table {
         };
         t.push(row);
     }
-    t.findings = vec![format!(
-        "tolerance {tolerance:e} of each object's size, at the next larger measured distance ratio; the chapter's sphere formula is advised only for opaque spheres (rays never start inside them) seen along unit directions"
-    ),
-    "the tracer keeps robust f64 spheres, watertight triangles and sphere tracing at 10⁻⁹ for tori everywhere: where this table names the chapter's formula it saves about 2 ns per test, not worth a second code path that is wrong from inside".into()];
+    t.findings = vec![
+        Texts::by(|l| match l {
+            Lang::En => format!(
+                "tolerance {} of each object's size, at the next larger measured distance ratio; the chapter's sphere formula is advised only for opaque spheres (rays never start inside them) seen along unit directions",
+                l.num_to(tolerance, 3)
+            ),
+            Lang::Pt => format!(
+                "tolerância de {} do tamanho de cada objeto, na razão de distância medida logo acima; a fórmula da esfera do capítulo só é indicada para esferas opacas (os raios nunca partem de dentro delas) vistas em direções unitárias",
+                l.num_to(tolerance, 3)
+            ),
+        }),
+        Texts {
+            en: "the tracer keeps robust f64 spheres, watertight triangles and sphere tracing at 10⁻⁹ for tori everywhere: where this table names the chapter's formula it saves about 2 ns per test, not worth a second code path that is wrong from inside".into(),
+            pt: "o traçador mantém esferas robustas em f64, triângulos estanques e sphere tracing a 10⁻⁹ para os toros em toda parte: onde esta tabela indica a fórmula do capítulo ela poupa cerca de 2 ns por teste, o que não vale um segundo caminho de código errado por dentro".into(),
+        },
+    ];
     t
 }
 

@@ -256,7 +256,7 @@ fn draw<DB: DrawingBackend>(
 ///
 /// ```
 /// use luz::study::table::{Table, Chart, label, accuracy, timing};
-/// let mut t = Table::new("demo", "demo", vec![label("method"), timing("ns"), accuracy("error")]);
+/// let mut t = Table::new("demo", ["demo", "demonstração"], vec![label("method"), timing("ns"), accuracy("error")]);
 /// t.push(vec!["a".into(), 10.0.into(), 1e-6.into()]);
 /// t.push(vec!["b".into(), 20.0.into(), 1e-12.into()]);
 /// t.charts.push(Chart { title: "error against cost", x: "ns", y: "error", series: &["method"],

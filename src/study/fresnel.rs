@@ -8,6 +8,7 @@ use super::dd::Dd;
 use super::interleaved_ns_per_call;
 use super::table::{Chart, Table, accuracy, label, timing};
 use crate::optics::{fresnel, fresnel_at_angle, schlick_reflectance, snell};
+use crate::report::{Lang, Texts};
 use std::hint::black_box;
 
 /// The index ratios n₂/n₁ of the sweep (n₁ = 1).
@@ -58,7 +59,10 @@ fn reference(n2: f64, input: f64, from_sine: bool) -> Option<(f64, f64)> {
 pub fn study(reps: usize) -> Table {
     let mut t = Table::new(
         "fresnel",
-        "Fresnel reflectance: exact (from cos θ, from θ) and Schlick, against double-double",
+        [
+            "Fresnel reflectance: exact (from cos θ, from θ) and Schlick, against double-double",
+            "refletância de Fresnel: exata (de cos θ, de θ) e de Schlick, contra double-double",
+        ],
         vec![
             label("method"),
             accuracy("index_ratio"),
@@ -167,32 +171,77 @@ pub fn study(reps: usize) -> Table {
             .map(|k| err[m * RATIOS.len() + k])
             .fold(0.0, f64::max)
     };
+    let (w0, w1, w2) = (worst(0), worst(1), worst(2));
+    let (s15, s4) = (err[2 * RATIOS.len() + 4], err[2 * RATIOS.len() + 6]);
+    let from_cos = w0 <= 1e-6 && ns[0] <= ns[1];
     t.findings = vec![
-        format!(
-            "exact from cos θ: largest error {:.1e}, {:.1} ns per call; from θ: {:.1e}, {:.1} ns; Schlick: {:.1e}, {:.1} ns",
-            worst(0),
-            ns[0],
-            worst(1),
-            ns[1],
-            worst(2),
-            ns[2]
-        ),
-        format!(
-            "fastest meeting 10⁻⁶: {}",
-            if worst(0) <= 1e-6 && ns[0] <= ns[1] {
-                format!("exact from cos θ, {:.1} ns per call", ns[0])
-            } else {
-                format!("exact from θ, {:.1} ns per call", ns[1])
+        Texts::by(|l| {
+            let n = |x: f64| l.num_to(x, 2);
+            match l {
+                Lang::En => format!(
+                    "exact from cos θ: largest error {}, {} ns per call; from θ: {}, {} ns; Schlick: {}, {} ns",
+                    n(w0),
+                    n(ns[0]),
+                    n(w1),
+                    n(ns[1]),
+                    n(w2),
+                    n(ns[2])
+                ),
+                Lang::Pt => format!(
+                    "exata de cos θ: maior erro {}, {} ns por chamada; de θ: {}, {} ns; Schlick: {}, {} ns",
+                    n(w0),
+                    n(ns[0]),
+                    n(w1),
+                    n(ns[1]),
+                    n(w2),
+                    n(ns[2])
+                ),
             }
-        ),
-        format!(
-            "Schlick never meets 10⁻⁶: its error runs from {:.3} (n₂/n₁ = 1.5) to {:.3} (n₂/n₁ = 4), and with n₁ = n₂ its (1 − cos θ)⁵ still climbs to 1 at grazing incidence where there is no interface at all",
-            err[2 * RATIOS.len() + 4],
-            err[2 * RATIOS.len() + 6]
-        ),
-        format!(
-            "angles 10⁻¹² to 10⁻⁶ rad with n₁/n₂ from 10⁴ to 10¹²: `fresnel` (from cos θ) disagrees with `snell` on total internal reflection in {disagree_cos} of {of} cases (cos θ rounds to 1 below 1.5 × 10⁻⁸ rad); `fresnel_at_angle` in {disagree_angle}"
-        ),
+        }),
+        Texts::by(|l| {
+            let n = |x: f64| l.num_to(x, 2);
+            match (l, from_cos) {
+                (Lang::En, true) => format!(
+                    "fastest meeting 10⁻⁶: exact from cos θ, {} ns per call",
+                    n(ns[0])
+                ),
+                (Lang::En, false) => format!(
+                    "fastest meeting 10⁻⁶: exact from θ, {} ns per call",
+                    n(ns[1])
+                ),
+                (Lang::Pt, true) => format!(
+                    "o mais rápido dentro de 10⁻⁶: exata de cos θ, {} ns por chamada",
+                    n(ns[0])
+                ),
+                (Lang::Pt, false) => format!(
+                    "o mais rápido dentro de 10⁻⁶: exata de θ, {} ns por chamada",
+                    n(ns[1])
+                ),
+            }
+        }),
+        Texts::by(|l| {
+            let n = |x: f64| l.num_to(x, 3);
+            match l {
+                Lang::En => format!(
+                    "Schlick never meets 10⁻⁶: its error runs from {} (n₂/n₁ = 1.5) to {} (n₂/n₁ = 4), and with n₁ = n₂ its (1 − cos θ)⁵ still climbs to 1 at grazing incidence where there is no interface at all",
+                    n(s15),
+                    n(s4)
+                ),
+                Lang::Pt => format!(
+                    "Schlick nunca fica dentro de 10⁻⁶: seu erro vai de {} (n₂/n₁ = 1,5) a {} (n₂/n₁ = 4), e com n₁ = n₂ seu (1 − cos θ)⁵ ainda sobe até 1 na incidência rasante, onde não há interface alguma",
+                    n(s15),
+                    n(s4)
+                ),
+            }
+        }),
+        Texts {
+            en: format!(
+                "angles 10⁻¹² to 10⁻⁶ rad with n₁/n₂ from 10⁴ to 10¹²: `fresnel` (from cos θ) disagrees with `snell` on total internal reflection in {disagree_cos} of {of} cases (cos θ rounds to 1 below 1.5 × 10⁻⁸ rad); `fresnel_at_angle` in {disagree_angle}"
+            ),
+            pt: format!(
+                "ângulos de 10⁻¹² a 10⁻⁶ rad com n₁/n₂ de 10⁴ a 10¹²: `fresnel` (de cos θ) discorda de `snell` sobre a reflexão interna total em {disagree_cos} de {of} casos (cos θ arredonda para 1 abaixo de 1,5 × 10⁻⁸ rad); `fresnel_at_angle` em {disagree_angle}"
+            ),
+        },
     ];
     t
 }

@@ -11,6 +11,7 @@ use crate::intersect::Ray;
 use crate::intersect::implicit::{
     Bracketing, Outcome, SphereTracing, bisection, illinois, newton_bisection, sphere_trace,
 };
+use crate::report::{Lang, Texts};
 use crate::rng::SplitMix64;
 use glam::DVec3;
 use std::hint::black_box;
@@ -90,7 +91,10 @@ fn rays(seed: u64, max_offset: f64) -> Vec<Ray> {
 pub fn study(reps: usize) -> Table {
     let mut t = Table::new(
         "implicit",
-        "ray–implicit surface: root finders and sphere tracing by tolerance, and a thin shell",
+        [
+            "ray–implicit surface: root finders and sphere tracing by tolerance, and a thin shell",
+            "raio–superfície implícita: buscadores de raízes e sphere tracing por tolerância, e uma casca fina",
+        ],
         vec![
             label("method"),
             accuracy("tolerance"),
@@ -181,22 +185,45 @@ pub fn study(reps: usize) -> Table {
         .iter()
         .filter(|r| run(1, r, 1e-9, true, false).hit().is_none())
         .count();
+    let (with, without, tracing) = (
+        100.0 * shell[TOLERANCES.len()],
+        100.0 * no_minima as f64 / shell_rays.len() as f64,
+        100.0 * shell[3 * TOLERANCES.len()],
+    );
     t.findings = vec![
-        match best {
-            Some(i) => format!(
-                "fastest meeting 10⁻⁶: {} at tolerance {:e}, {:.0} ns per test",
+        Texts::by(|l| match (best, l) {
+            (Some(i), Lang::En) => format!(
+                "fastest meeting 10⁻⁶: {} at tolerance {}, {} ns per test",
                 METHODS[i / TOLERANCES.len()],
-                TOLERANCES[i % TOLERANCES.len()],
-                cost[i]
+                l.num_to(TOLERANCES[i % TOLERANCES.len()], 2),
+                l.num_to(cost[i].round(), 4)
             ),
-            None => "no method meets 10⁻⁶".into(),
-        },
-        format!(
-            "thin shell (2 × 10⁻³ thick, marching step 10⁻²): the bracketing methods miss {:.0} % of the rays with the default search of |g|'s minima, {:.0} % without it; sphere tracing misses {:.0} %",
-            100.0 * shell[TOLERANCES.len()],
-            100.0 * no_minima as f64 / shell_rays.len() as f64,
-            100.0 * shell[3 * TOLERANCES.len()]
-        ),
+            (Some(i), Lang::Pt) => format!(
+                "o mais rápido dentro de 10⁻⁶: {} com tolerância {}, {} ns por teste",
+                METHODS[i / TOLERANCES.len()],
+                l.num_to(TOLERANCES[i % TOLERANCES.len()], 2),
+                l.num_to(cost[i].round(), 4)
+            ),
+            (None, Lang::En) => "no method meets 10⁻⁶".into(),
+            (None, Lang::Pt) => "nenhum método fica dentro de 10⁻⁶".into(),
+        }),
+        Texts::by(|l| {
+            let n = |x: f64| l.num_to(x.round(), 3);
+            match l {
+                Lang::En => format!(
+                    "thin shell (2 × 10⁻³ thick, marching step 10⁻²): the bracketing methods miss {} % of the rays with the default search of |g|'s minima, {} % without it; sphere tracing misses {} %",
+                    n(with),
+                    n(without),
+                    n(tracing)
+                ),
+                Lang::Pt => format!(
+                    "casca fina (2 × 10⁻³ de espessura, passo de marcha 10⁻²): os métodos de intervalo perdem {} % dos raios com a busca padrão dos mínimos de |g|, {} % sem ela; o sphere tracing perde {} %",
+                    n(with),
+                    n(without),
+                    n(tracing)
+                ),
+            }
+        }),
     ];
     t
 }

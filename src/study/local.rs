@@ -7,6 +7,7 @@
 use super::interleaved_ns_per_call;
 use super::table::{Chart, Table, accuracy, label, timing};
 use crate::local::{halfway_vector, reflection_vector};
+use crate::report::{Lang, Texts};
 use crate::rng::SplitMix64;
 use glam::DVec3;
 use std::hint::black_box;
@@ -24,7 +25,10 @@ pub const EXPONENTS: [f64; 5] = [5.0, 10.0, 50.0, 100.0, 500.0];
 pub fn study(reps: usize) -> Table {
     let mut t = Table::new(
         "local",
-        "Phong's R per point against Blinn's constant H: cost and the highlights' difference",
+        [
+            "Phong's R per point against Blinn's constant H: cost and the highlights' difference",
+            "o R de Phong por ponto contra o H constante de Blinn: custo e diferença dos brilhos",
+        ],
         vec![
             label("method"),
             accuracy("phong_exponent"),
@@ -90,18 +94,40 @@ pub fn study(reps: usize) -> Table {
     );
     let diff = t.numbers("max_abs_difference");
     let m = EXPONENTS.len();
+    let (d5, d500) = (diff[m], diff[2 * m - 1]);
     t.findings = vec![
-        format!(
-            "specular term per point: Phong's R {:.2} ns, Blinn's constant H {:.2} ns ({:.2}× faster)",
-            ns[0],
-            ns[1],
-            ns[0] / ns[1]
-        ),
-        format!(
-            "the two highlights differ by up to {:.3} (of 1) at n = 5 and {:.3} at n = 500: Blinn is a different model, not an approximation that meets 10⁻⁶; Phong's R is the reference",
-            diff[m],
-            diff[2 * m - 1]
-        ),
+        Texts::by(|l| {
+            let n = |x: f64| l.num_to(x, 3);
+            match l {
+                Lang::En => format!(
+                    "specular term per point: Phong's R {} ns, Blinn's constant H {} ns ({}× faster)",
+                    n(ns[0]),
+                    n(ns[1]),
+                    n(ns[0] / ns[1])
+                ),
+                Lang::Pt => format!(
+                    "termo especular por ponto: R de Phong {} ns, H constante de Blinn {} ns ({}× mais rápido)",
+                    n(ns[0]),
+                    n(ns[1]),
+                    n(ns[0] / ns[1])
+                ),
+            }
+        }),
+        Texts::by(|l| {
+            let n = |x: f64| l.num_to(x, 3);
+            match l {
+                Lang::En => format!(
+                    "the two highlights differ by up to {} (of 1) at n = 5 and {} at n = 500: Blinn is a different model, not an approximation that meets 10⁻⁶; Phong's R is the reference",
+                    n(d5),
+                    n(d500)
+                ),
+                Lang::Pt => format!(
+                    "os dois brilhos diferem em até {} (de 1) com n = 5 e {} com n = 500: Blinn é outro modelo, não uma aproximação dentro de 10⁻⁶; o R de Phong é a referência",
+                    n(d5),
+                    n(d500)
+                ),
+            }
+        }),
     ];
     t
 }

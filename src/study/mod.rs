@@ -258,45 +258,61 @@ pub struct MethodRow {
     pub cases: Vec<CaseResult>,
 }
 
-/// The stress cases, with what each one is.
+/// The stress cases, with what each one is (in English and in Portuguese).
 ///
 /// Errors are relative to each case's scale: the sphere's radius for the sphere cases (so a far
 /// sphere's error is measured against its size, not its distance), the height itself for
 /// `huge_near`, and t itself for `cone_parallel`.
-pub const CASES: &[(&str, &str)] = &[
+pub const CASES: &[(&str, &str, &str)] = &[
     (
         "far_hit",
         "unit sphere 1e4 away, ray aimed at half a radius off centre",
+        "esfera unitária a 10⁴, raio mirado a meio raio do centro",
     ),
     (
         "far_miss",
         "the same sphere, ray aimed 1.5 radii off centre",
+        "a mesma esfera, raio mirado a 1,5 raio do centro",
     ),
     (
         "inside",
         "Exercise 6.20: the eye inside the sphere (unit direction)",
+        "Exercício 6.20: o olho dentro da esfera (direção unitária)",
     ),
-    ("tangent", "a ray exactly tangent to the unit sphere"),
+    (
+        "tangent",
+        "a ray exactly tangent to the unit sphere",
+        "um raio exatamente tangente à esfera unitária",
+    ),
     (
         "non_unit",
         "direction of length 2 (t must be in the direction's units)",
+        "direção de comprimento 2 (t deve estar nas unidades da direção)",
     ),
     (
         "huge_near",
         "origin 1e-2 above a sphere of radius 1e3 (f32) or 1e-4 above 1e6 (f64)",
+        "origem 10⁻² acima de uma esfera de raio 10³ (f32) ou 10⁻⁴ acima de 10⁶ (f64)",
     ),
     (
         "edge_cracks",
         "rays at the shared edges of a 7-triangle fan",
+        "raios nas arestas compartilhadas de um leque de 7 triângulos",
     ),
-    ("vertex_cracks", "rays at the shared vertex of the fan"),
+    (
+        "vertex_cracks",
+        "rays at the shared vertex of the fan",
+        "raios no vértice compartilhado do leque",
+    ),
     (
         "cone_parallel",
         "ray at 1e-10 from parallel to a cone's surface; t = 1/(2 + ε)",
+        "raio a 10⁻¹⁰ de paralelo à superfície de um cone; t = 1/(2 + ε)",
     ),
     (
         "cylinder_axis",
         "ray parallel to a cylinder's axis, inside: no intersection",
+        "raio paralelo ao eixo de um cilindro, por dentro: sem interseção",
     ),
 ];
 
@@ -848,7 +864,10 @@ pub fn radiosity_room_table(rows: &[RadiosityRow]) -> table::Table {
     use table::{Chart, Table, accuracy, label, timing};
     let mut t = Table::new(
         "radiosity_room",
-        "a room's form factors and solve: seconds and matrix memory against patches",
+        [
+            "a room's form factors and solve: seconds and matrix memory against patches",
+            "fatores de forma e solução de uma sala: segundos e memória da matriz contra retalhos",
+        ],
         vec![
             label("part"),
             accuracy("patches"),

@@ -10,6 +10,7 @@ use super::interleaved_ns_per_call;
 use super::table::{Chart, Table, accuracy, label, timing};
 use crate::intersect::Ray;
 use crate::intersect::quadric::{FramedQuadric, Quadric};
+use crate::report::{Lang, Texts};
 use crate::rng::SplitMix64;
 use glam::{DMat4, DVec3};
 use std::hint::black_box;
@@ -78,7 +79,10 @@ fn relative(found: Option<f64>, reference: Option<f64>) -> f64 {
 pub fn study(reps: usize) -> Table {
     let mut t = Table::new(
         "quadric",
-        "ray–quadric near a rotated cylinder's axis: textbook and stable roots, world and local frame",
+        [
+            "ray–quadric near a rotated cylinder's axis: textbook and stable roots, world and local frame",
+            "raio–quádrica perto do eixo de um cilindro girado: raízes de livro e estáveis, referencial do mundo e local",
+        ],
         vec![
             label("method"),
             label("frame"),
@@ -197,36 +201,71 @@ pub fn study(reps: usize) -> Table {
     );
     let err = t.numbers("relative_error_t");
     let m = ANGLES.len();
-    let first_fail = |k: usize| {
+    let first_fail = |k: usize, l: Lang| {
         (0..m)
             .find(|&i| err[k * m + i] > 1e-6)
-            .map_or("never".to_string(), |i| format!("from ε = {:e}", ANGLES[i]))
+            .map_or(l.pick("never", "nunca").to_string(), |i| {
+                format!(
+                    "{} ε = {}",
+                    l.pick("from", "a partir de"),
+                    l.num_to(ANGLES[i], 2)
+                )
+            })
+    };
+    // The methods' and frames' names as the sentences say them.
+    let named = |method: &str, frame: &str, l: Lang| match l {
+        Lang::En => format!("{method} roots, {frame} frame"),
+        Lang::Pt => format!(
+            "raízes {}, referencial {}",
+            if method == "stable" {
+                "estáveis"
+            } else {
+                "de livro"
+            },
+            if frame == "world" {
+                "do mundo"
+            } else {
+                "local"
+            }
+        ),
     };
     t.findings = methods
         .iter()
         .enumerate()
         .map(|(k, (method, frame))| {
-            format!(
-                "{method} roots, {frame} frame: {:.1} ns per test (t only); error above 10⁻⁶ {}; at ε = 10⁻⁸ the error is {:.1e}",
-                ns[k],
-                first_fail(k),
-                err[k * m + 7]
-            )
+            Texts::by(|l| {
+                let (cost, fail, at8) = (l.num_to(ns[k], 2), first_fail(k, l), l.num_to(err[k * m + 7], 2));
+                match l {
+                    Lang::En => format!(
+                        "{}: {cost} ns per test (t only); error above 10⁻⁶ {fail}; at ε = 10⁻⁸ the error is {at8}",
+                        named(method, frame, l)
+                    ),
+                    Lang::Pt => format!(
+                        "{}: {cost} ns por teste (só t); erro acima de 10⁻⁶ {fail}; com ε = 10⁻⁸ o erro é {at8}",
+                        named(method, frame, l)
+                    ),
+                }
+            })
         })
         .collect();
     // How far down in ε each method keeps 10⁻⁶.
     let reach = |k: usize| (0..m).take_while(|&i| err[k * m + i] <= 1e-6).count();
     let best = (0..4).max_by(|a, b| reach(*a).cmp(&reach(*b)).then(ns[*b].total_cmp(&ns[*a])));
     if let Some(k) = best {
+        let down_to = ANGLES[reach(k).max(1) - 1];
         t.findings.insert(
             0,
-            format!(
-                "fastest meeting 10⁻⁶ down to the smallest angle: {} roots in the {} frame, {:.1} ns per test (t only), down to ε = {:e}; below that the world ray's own rounding (10⁻¹⁶ in a unit direction) is a relative error of 10⁻¹⁶/ε in the angle, which no frame recovers",
-                methods[k].0,
-                methods[k].1,
-                ns[k],
-                ANGLES[reach(k).max(1) - 1]
-            ),
+            Texts::by(|l| {
+                let (name, cost, eps) = (named(methods[k].0, methods[k].1, l), l.num_to(ns[k], 2), l.num_to(down_to, 2));
+                match l {
+                    Lang::En => format!(
+                        "fastest meeting 10⁻⁶ down to the smallest angle: {name}, {cost} ns per test (t only), down to ε = {eps}; below that the world ray's own rounding (10⁻¹⁶ in a unit direction) is a relative error of 10⁻¹⁶/ε in the angle, which no frame recovers"
+                    ),
+                    Lang::Pt => format!(
+                        "o mais rápido dentro de 10⁻⁶ até o menor ângulo: {name}, {cost} ns por teste (só t), até ε = {eps}; abaixo disso o próprio arredondamento do raio no mundo (10⁻¹⁶ numa direção unitária) é um erro relativo de 10⁻¹⁶/ε no ângulo, que nenhum referencial recupera"
+                    ),
+                }
+            }),
         );
     }
     t

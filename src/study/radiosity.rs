@@ -18,6 +18,7 @@ use crate::radiosity::form_factor::{
 use crate::radiosity::hemicube::{Hemicube, hemisphere_form_factors};
 use crate::radiosity::solve::SolveOptions;
 use crate::radiosity::{FormFactorMethod, RoomSpec, Solver};
+use crate::report::{Lang, Texts};
 use glam::DVec3;
 
 const FLOOR: [DVec3; 4] = [
@@ -53,7 +54,10 @@ fn centre_factor(resolution: usize, hemisphere: bool, centre: DVec3) -> f64 {
 pub fn study(reps: usize) -> Table {
     let mut t = Table::new(
         "radiosity",
-        "form factors (contour, quadrature, hemicube, hemisphere) and the three solvers",
+        [
+            "form factors (contour, quadrature, hemicube, hemisphere) and the three solvers",
+            "fatores de forma (contorno, quadratura, hemicubo, hemisfério) e os três resolvedores",
+        ],
         vec![
             label("part"),
             label("method"),
@@ -227,7 +231,7 @@ pub fn study(reps: usize) -> Table {
     t
 }
 
-fn findings(t: &Table) -> Vec<String> {
+fn findings(t: &Table) -> Vec<Texts> {
     let err = t.numbers("relative_error");
     let secs = t.numbers("seconds");
     let param = t.numbers("parameter");
@@ -245,36 +249,65 @@ fn findings(t: &Table) -> Vec<String> {
         .filter(|&&i| err[i] <= 1e-6)
         .min_by(|a, b| secs[**a].total_cmp(&secs[**b]))
     {
-        out.push(format!(
-            "fastest form factor meeting 10⁻⁶: {} at {} ({:.1} µs)",
-            rows[i].1,
-            param[i],
-            secs[i] * 1e6
-        ));
+        let (method, at, us) = (rows[i].1.clone(), param[i], secs[i] * 1e6);
+        out.push(Texts::by(|l| match l {
+            Lang::En => format!(
+                "fastest form factor meeting 10⁻⁶: {method} at {} ({} µs)",
+                l.num_to(at, 4),
+                l.num_to(us, 2)
+            ),
+            Lang::Pt => format!(
+                "o fator de forma mais rápido dentro de 10⁻⁶: {method} com {} ({} µs)",
+                l.num_to(at, 4),
+                l.num_to(us, 2)
+            ),
+        }));
     }
     let best_centre = ff
         .iter()
         .filter(|&&i| rows[i].1 == "hemicube_centre")
         .map(|&i| err[i])
         .fold(f64::INFINITY, f64::min);
-    out.push(format!(
-        "the hemicube at the patch centre stops at a relative error of {best_centre:.1e} however fine (the centre's factor is not the patch's mean: the bias); averaging over k × k sub-patches removes it like 1/k²"
-    ));
+    out.push(Texts::by(|l| match l {
+        Lang::En => format!(
+            "the hemicube at the patch centre stops at a relative error of {} however fine (the centre's factor is not the patch's mean: the bias); averaging over k × k sub-patches removes it like 1/k²",
+            l.num_to(best_centre, 2)
+        ),
+        Lang::Pt => format!(
+            "o hemicubo no centro do retalho para num erro relativo de {} por mais fino que seja (o fator do centro não é a média do retalho: o viés); a média sobre k × k sub-retalhos o remove como 1/k²",
+            l.num_to(best_centre, 2)
+        ),
+    }));
     for solver in ["jacobi", "gauss_seidel", "progressive"] {
         let its: Vec<usize> = (0..rows.len()).filter(|&i| rows[i].1 == solver).collect();
         if let Some(&last) = its.last() {
             let to_1e6 = its.iter().find(|&&i| err[i] <= 1e-6);
-            out.push(format!(
-                "{solver}: residual {:.0e} after {} iterations, {:.2} ms; 10⁻⁶ after {}",
-                err[last],
-                param[last],
-                secs[last] * 1e3,
-                to_1e6.map_or("—".into(), |&i| format!(
-                    "{} iterations, {:.2} ms",
-                    param[i],
-                    secs[i] * 1e3
-                ))
-            ));
+            let (res, its_last, ms) = (err[last], param[last], secs[last] * 1e3);
+            let reached = to_1e6.map(|&i| (param[i], secs[i] * 1e3));
+            out.push(Texts::by(|l| {
+                let then = reached.map_or("—".into(), |(p, m)| {
+                    format!(
+                        "{} {}, {} ms",
+                        l.num_to(p, 6),
+                        l.pick("iterations", "iterações"),
+                        l.num_to(m, 3)
+                    )
+                });
+                match l {
+                    Lang::En => format!(
+                        "{solver}: residual {} after {} iterations, {} ms; 10⁻⁶ after {then}",
+                        l.num_to(res, 1),
+                        l.num_to(its_last, 6),
+                        l.num_to(ms, 3)
+                    ),
+                    Lang::Pt => format!(
+                        "{solver}: resíduo {} após {} iterações, {} ms; 10⁻⁶ após {then}",
+                        l.num_to(res, 1),
+                        l.num_to(its_last, 6),
+                        l.num_to(ms, 3)
+                    ),
+                }
+            }));
         }
     }
     out

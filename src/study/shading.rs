@@ -9,6 +9,7 @@ use super::table::{Chart, Table, accuracy, label, timing};
 use crate::camera::Camera;
 use crate::intersect::sphere::{Sphere, SphereMethod};
 use crate::raster::{DepthBuffer, rasterize};
+use crate::report::{Lang, Texts};
 use crate::shading::{flat_shade, gouraud, phong_normal};
 use glam::DVec3;
 
@@ -144,7 +145,10 @@ fn rms(a: &[Option<f64>], b: &[Option<f64>], interior: bool) -> f64 {
 pub fn study(reps: usize) -> Table {
     let mut t = Table::new(
         "shading",
-        "flat, Gouraud and Phong shading of a tessellated sphere against exact per-pixel shading",
+        [
+            "flat, Gouraud and Phong shading of a tessellated sphere against exact per-pixel shading",
+            "sombreamento constante, de Gouraud e de Phong de uma esfera tesselada contra o sombreamento exato por pixel",
+        ],
         vec![
             label("method"),
             accuracy("segments"),
@@ -205,41 +209,96 @@ pub fn study(reps: usize) -> Table {
     let at = |k: usize, n: usize| k * m + n;
     t.charts[1].y = "rms_error_interior";
     t.charts[1].title = "rms error inside the silhouette against the mesh's resolution";
+    let i64: Vec<f64> = (0..3).map(|k| inner[at(k, 3)]).collect();
+    let i128: Vec<f64> = (0..3).map(|k| inner[at(k, 4)]).collect();
+    let whole = err[at(2, 4)];
+    let ms: Vec<f64> = [secs[at(2, 3)], secs[at(1, 3)], secs[at(0, 3)], secs[3 * m]]
+        .iter()
+        .map(|s| s * 1e3)
+        .collect();
+    let reached: Vec<Option<usize>> = (0..3)
+        .map(|k| {
+            (0..m)
+                .find(|&i| inner[at(k, i)] <= 1e-3)
+                .map(|i| SEGMENTS[i])
+        })
+        .collect();
     t.findings = vec![
-        format!(
-            "inside the silhouette at 64 segments: flat {:.1e}, Gouraud {:.1e}, Phong {:.1e} rms (of a peak of 1); at 128: {:.1e}, {:.1e}, {:.1e} — flat falls like 1/n, Gouraud and Phong like 1/n², Phong about 8 times lower",
-            inner[at(0, 3)],
-            inner[at(1, 3)],
-            inner[at(2, 3)],
-            inner[at(0, 4)],
-            inner[at(1, 4)],
-            inner[at(2, 4)]
-        ),
-        format!(
-            "over the whole image the silhouette dominates from 64 segments on (rms {:.3} at 128 for all three): a pixel whose centre lies between the polygon and the circle is lit in one image and not in the other",
-            err[at(2, 4)]
-        ),
-        format!(
-            "cost: Phong at 64 segments {:.1} ms per frame, Gouraud {:.1} ms, flat {:.1} ms; exact per-pixel rays {:.1} ms — for a single sphere the ray is exact and no dearer; meshes pay where shapes are not spheres",
-            secs[at(2, 3)] * 1e3,
-            secs[at(1, 3)] * 1e3,
-            secs[at(0, 3)] * 1e3,
-            secs[3 * m] * 1e3
-        ),
-        format!(
-            "no tessellated method meets 10⁻⁶ (a polygon's silhouette is not a circle); inside the silhouette 10⁻³ is reached by {}",
-            ["flat", "Gouraud", "Phong"]
+        Texts::by(|l| {
+            let n = |x: f64| l.num_to(x, 2);
+            match l {
+                Lang::En => format!(
+                    "inside the silhouette at 64 segments: flat {}, Gouraud {}, Phong {} rms (of a peak of 1); at 128: {}, {}, {} — flat falls like 1/n, Gouraud and Phong like 1/n², Phong about 8 times lower",
+                    n(i64[0]),
+                    n(i64[1]),
+                    n(i64[2]),
+                    n(i128[0]),
+                    n(i128[1]),
+                    n(i128[2])
+                ),
+                Lang::Pt => format!(
+                    "dentro da silhueta com 64 segmentos: constante {}, Gouraud {}, Phong {} rms (de um pico de 1); com 128: {}, {}, {} — o constante cai como 1/n, Gouraud e Phong como 1/n², Phong cerca de 8 vezes menor",
+                    n(i64[0]),
+                    n(i64[1]),
+                    n(i64[2]),
+                    n(i128[0]),
+                    n(i128[1]),
+                    n(i128[2])
+                ),
+            }
+        }),
+        Texts::by(|l| match l {
+            Lang::En => format!(
+                "over the whole image the silhouette dominates from 64 segments on (rms {} at 128 for all three): a pixel whose centre lies between the polygon and the circle is lit in one image and not in the other",
+                l.num_to(whole, 3)
+            ),
+            Lang::Pt => format!(
+                "na imagem inteira a silhueta domina a partir de 64 segmentos (rms {} com 128 para os três): um pixel cujo centro fica entre o polígono e o círculo é iluminado numa imagem e não na outra",
+                l.num_to(whole, 3)
+            ),
+        }),
+        Texts::by(|l| {
+            let n = |x: f64| l.num_to(x, 2);
+            match l {
+                Lang::En => format!(
+                    "cost: Phong at 64 segments {} ms per frame, Gouraud {} ms, flat {} ms; exact per-pixel rays {} ms — for a single sphere the ray is exact and no dearer; meshes pay where shapes are not spheres",
+                    n(ms[0]),
+                    n(ms[1]),
+                    n(ms[2]),
+                    n(ms[3])
+                ),
+                Lang::Pt => format!(
+                    "custo: Phong com 64 segmentos {} ms por quadro, Gouraud {} ms, constante {} ms; raios exatos por pixel {} ms — para uma única esfera o raio é exato e não mais caro; malhas compensam onde as formas não são esferas",
+                    n(ms[0]),
+                    n(ms[1]),
+                    n(ms[2]),
+                    n(ms[3])
+                ),
+            }
+        }),
+        Texts::by(|l| {
+            let names = [l.pick("flat", "constante"), "Gouraud", "Phong"];
+            let each: Vec<String> = names
                 .iter()
-                .enumerate()
-                .map(
-                    |(k, name)| match (0..m).find(|&i| inner[at(k, i)] <= 1e-3) {
-                        Some(i) => format!("{name} at {} segments", SEGMENTS[i]),
-                        None => format!("{name} at none up to {}", SEGMENTS[m - 1]),
-                    }
-                )
-                .collect::<Vec<_>>()
-                .join(", ")
-        ),
+                .zip(&reached)
+                .map(|(name, r)| match (r, l) {
+                    (Some(s), Lang::En) => format!("{name} at {s} segments"),
+                    (Some(s), Lang::Pt) => format!("{name} com {s} segmentos"),
+                    (None, Lang::En) => format!("{name} at none up to {}", SEGMENTS[m - 1]),
+                    (None, Lang::Pt) => format!("{name} com nenhum até {}", SEGMENTS[m - 1]),
+                })
+                .collect();
+            match l {
+                Lang::En => format!(
+                    "no tessellated method meets 10⁻⁶ (a polygon's silhouette is not a circle); inside the silhouette 10⁻³ is reached by {}",
+                    each.join(", ")
+                ),
+                Lang::Pt => format!(
+                    "nenhum método tesselado fica dentro de 10⁻⁶ (a silhueta de um polígono não é um círculo); dentro da silhueta 10⁻³ é alcançado por {}",
+                    each.join("; ")
+                ),
+            }
+        }),
     ];
     t
 }

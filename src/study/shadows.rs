@@ -10,6 +10,7 @@ use super::table::{Chart, Table, accuracy, label, timing};
 use crate::camera::Camera;
 use crate::intersect::Ray;
 use crate::intersect::triangle::watertight;
+use crate::report::{Lang, Texts};
 use crate::shadow::{ShadowMap, ShadowVolume, in_shadow};
 use glam::DVec3;
 
@@ -155,7 +156,10 @@ fn light_camera(resolution: usize) -> Camera {
 pub fn study(reps: usize) -> Table {
     let mut t = Table::new(
         "shadows",
-        "the shadow map by resolution and bias, and shadow volumes, against shadow rays",
+        [
+            "the shadow map by resolution and bias, and shadow volumes, against shadow rays",
+            "o mapa de sombras por resolução e viés, e os volumes de sombra, contra raios de sombra",
+        ],
         vec![
             label("method"),
             accuracy("resolution"),
@@ -257,27 +261,55 @@ pub fn study(reps: usize) -> Table {
         .min_by(|x, y| mis[*x].total_cmp(&mis[*y]))
         .unwrap_or(0);
     let v = RESOLUTIONS.len() * b;
+    let (acne64, acne1024) = (100.0 * acne[0], 100.0 * acne[(RESOLUTIONS.len() - 1) * b]);
+    let leaks = 100.0 * leak[(RESOLUTIONS.len() - 1) * b + b - 1];
+    let (res, bias) = (RESOLUTIONS[best / b], BIASES[best % b]);
+    let (best_mis, best_ms) = (100.0 * mis[best], secs[best] * 1e3);
+    let (vol_mis, vol_ms) = (100.0 * mis[v], secs[v] * 1e3);
     t.findings = vec![
-        format!(
-            "no bias: acne on {:.0} % of the floor at 64², {:.0} % at 1024² (the floor at 15° shadows itself); bias 0.3: leaks on {:.1} % (Peter Panning: the wall is 0.05 thick)",
-            100.0 * acne[0],
-            100.0 * acne[(RESOLUTIONS.len() - 1) * b],
-            100.0 * leak[(RESOLUTIONS.len() - 1) * b + b - 1]
-        ),
-        format!(
-            "best shadow map: {}² with bias {}: {:.2} % misclassified, {:.1} ms per frame",
-            RESOLUTIONS[best / b],
-            BIASES[best % b],
-            100.0 * mis[best],
-            secs[best] * 1e3
-        ),
-        format!(
-            "shadow volumes: {:.2} % misclassified (exact up to rounding at the volumes' faces), {:.1} ms per frame",
-            100.0 * mis[v],
-            secs[v] * 1e3
-        ),
-        "no map meets 10⁻⁶ of the pixels: texels are finite; the volumes do, and cost no map"
-            .into(),
+        Texts::by(|l| {
+            let n = |x: f64| l.num_to(x, 2);
+            match l {
+                Lang::En => format!(
+                    "no bias: acne on {} % of the floor at 64², {} % at 1024² (the floor at 15° shadows itself); bias 0.3: leaks on {} % (Peter Panning: the wall is 0.05 thick)",
+                    n(acne64.round()), n(acne1024.round()), n(leaks)
+                ),
+                Lang::Pt => format!(
+                    "sem viés: acne em {} % do piso com 64², {} % com 1024² (o piso a 15° sombreia a si mesmo); viés 0,3: vazamentos em {} % (Peter Panning: a parede tem 0,05 de espessura)",
+                    n(acne64.round()), n(acne1024.round()), n(leaks)
+                ),
+            }
+        }),
+        Texts::by(|l| {
+            let n = |x: f64| l.num_to(x, 3);
+            match l {
+                Lang::En => format!(
+                    "best shadow map: {res}² with bias {}: {} % misclassified, {} ms per frame",
+                    n(bias), n(best_mis), n(best_ms)
+                ),
+                Lang::Pt => format!(
+                    "melhor mapa de sombras: {res}² com viés {}: {} % mal classificados, {} ms por quadro",
+                    n(bias), n(best_mis), n(best_ms)
+                ),
+            }
+        }),
+        Texts::by(|l| {
+            let n = |x: f64| l.num_to(x, 3);
+            match l {
+                Lang::En => format!(
+                    "shadow volumes: {} % misclassified (exact up to rounding at the volumes' faces), {} ms per frame",
+                    n(vol_mis), n(vol_ms)
+                ),
+                Lang::Pt => format!(
+                    "volumes de sombra: {} % mal classificados (exatos até o arredondamento nas faces dos volumes), {} ms por quadro",
+                    n(vol_mis), n(vol_ms)
+                ),
+            }
+        }),
+        Texts {
+            en: "no map meets 10⁻⁶ of the pixels: texels are finite; the volumes do, and cost no map".into(),
+            pt: "nenhum mapa fica dentro de 10⁻⁶ dos pixels: os texels são finitos; os volumes ficam, e não custam mapa algum".into(),
+        },
     ];
     t
 }

@@ -20,6 +20,7 @@ use crate::intersect::Ray;
 use crate::intersect::sphere::{
     Roots, Sphere, SphereMethod, chapter_roots, naive_roots, robust_roots,
 };
+use crate::report::{Lang, Texts};
 use crate::rng::SplitMix64;
 use glam::DVec3;
 use std::hint::black_box;
@@ -153,7 +154,10 @@ fn error(found: Option<f64>, reference: Option<f64>) -> f64 {
 pub fn study(reps: usize) -> Table {
     let mut t = Table::new(
         "sphere",
-        "ray–sphere: error of the near root against distance, misses near the rim, cost",
+        [
+            "ray–sphere: error of the near root against distance, misses near the rim, cost",
+            "raio–esfera: erro da raiz próxima contra a distância, falhas perto da borda, custo",
+        ],
         vec![
             label("method"),
             label("precision"),
@@ -296,7 +300,7 @@ fn timings(reps: usize) -> Vec<f64> {
     )
 }
 
-fn findings(t: &Table) -> Vec<String> {
+fn findings(t: &Table) -> Vec<Texts> {
     let err = t.numbers("max_error_over_r");
     let rim = t.numbers("rim_misclassified_vs_f64_ray");
     let ratio = t.numbers("distance_ratio");
@@ -318,26 +322,44 @@ fn findings(t: &Table) -> Vec<String> {
             .clone()
             .find(|&i| err[i] > 1e-6 || rim[i] > 0.0)
             .map(|i| ratio[i]);
-        out.push(match first_fail {
-            None => format!("{name}: error ≤ 10⁻⁶ r and no rim misses up to D/r = 10⁸"),
-            Some(r) => format!(
-                "{name}: error ≤ 10⁻⁶ r up to D/r = {}, fails from {} (worst error {:.1e} r, rim misses up to {:.0} %)",
-                holds.last().map_or("—".into(), |x| format!("{x:e}")),
-                format_args!("{r:e}"),
-                range.clone().map(|i| err[i]).fold(0.0, f64::max),
-                100.0 * range.clone().map(|i| rim[i]).fold(0.0, f64::max)
-            ),
-        });
+        let last_holding = holds.last().copied();
+        let worst = range.clone().map(|i| err[i]).fold(0.0, f64::max);
+        let worst_rim = 100.0 * range.clone().map(|i| rim[i]).fold(0.0, f64::max);
+        let label = name.clone();
+        out.push(Texts::by(move |l| {
+            let n = |x: f64| l.num_to(x, 2);
+            let held = last_holding.map_or("—".into(), n);
+            match (first_fail, l) {
+                (None, Lang::En) => format!("{label}: error ≤ 10⁻⁶ r and no rim misses up to D/r = 10⁸"),
+                (None, Lang::Pt) => format!("{label}: erro ≤ 10⁻⁶ r e nenhuma falha na borda até D/r = 10⁸"),
+                (Some(r), Lang::En) => format!(
+                    "{label}: error ≤ 10⁻⁶ r up to D/r = {held}, fails from {} (worst error {} r, rim misses up to {} %)",
+                    n(r), n(worst), n(worst_rim.round())
+                ),
+                (Some(r), Lang::Pt) => format!(
+                    "{label}: erro ≤ 10⁻⁶ r até D/r = {held}, falha a partir de {} (pior erro {} r, falhas na borda até {} %)",
+                    n(r), n(worst), n(worst_rim.round())
+                ),
+            }
+        }));
         if first_fail.is_none() && best.as_ref().is_none_or(|b| ns[k] < b.1) {
             best = Some((name.clone(), ns[k], 0.0));
         }
     }
-    match best {
-        Some((name, cost, _)) => out.insert(
-            0,
-            format!("fastest meeting 10⁻⁶ r over the whole sweep: {name}, {cost:.2} ns per test (t only)"),
-        ),
-        None => out.insert(0, "no method meets 10⁻⁶ r over the whole sweep".into()),
-    }
+    out.insert(
+        0,
+        Texts::by(|l| match (&best, l) {
+            (Some((name, cost, _)), Lang::En) => format!(
+                "fastest meeting 10⁻⁶ r over the whole sweep: {name}, {} ns per test (t only)",
+                l.num_to(*cost, 3)
+            ),
+            (Some((name, cost, _)), Lang::Pt) => format!(
+                "o mais rápido dentro de 10⁻⁶ r em toda a varredura: {name}, {} ns por teste (só t)",
+                l.num_to(*cost, 3)
+            ),
+            (None, Lang::En) => "no method meets 10⁻⁶ r over the whole sweep".into(),
+            (None, Lang::Pt) => "nenhum método fica dentro de 10⁻⁶ r em toda a varredura".into(),
+        }),
+    );
     out
 }

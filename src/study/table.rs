@@ -2,6 +2,7 @@
 //! from timing columns (timings change from run to run and machine to machine; accuracy does
 //! not), printed as text or CSV and drawn by [`super::chart`].
 
+use crate::report::{Lang, Texts};
 use serde::Serialize;
 
 /// What a column holds.
@@ -168,14 +169,17 @@ pub struct Table {
     pub family: &'static str,
     /// What was measured.
     pub title: &'static str,
+    /// The same in Portuguese.
+    pub title_pt: &'static str,
     /// The columns.
     pub columns: Vec<Column>,
     /// The rows.
     pub rows: Vec<Vec<Cell>>,
     /// What to draw.
     pub charts: Vec<Chart>,
-    /// What the measurements say: the fastest method that meets 10⁻⁶, where each fails.
-    pub findings: Vec<String>,
+    /// What the measurements say: the fastest method that meets 10⁻⁶, where each fails, in
+    /// both languages.
+    pub findings: Vec<Texts>,
 }
 
 /// A label column.
@@ -203,12 +207,17 @@ pub const fn timing(name: &'static str) -> Column {
 }
 
 impl Table {
-    /// An empty table with these columns.
+    /// An empty table with these columns, titled in English and Portuguese.
     #[must_use]
-    pub fn new(family: &'static str, title: &'static str, columns: Vec<Column>) -> Self {
+    pub fn new(
+        family: &'static str,
+        [title, title_pt]: [&'static str; 2],
+        columns: Vec<Column>,
+    ) -> Self {
         Table {
             family,
             title,
+            title_pt,
             columns,
             rows: Vec::new(),
             charts: Vec::new(),
@@ -259,7 +268,7 @@ impl Table {
     ///
     /// ```
     /// use luz::study::table::{Table, label, accuracy, timing};
-    /// let mut t = Table::new("demo", "a demo", vec![label("method"), accuracy("error"), timing("ns")]);
+    /// let mut t = Table::new("demo", ["a demo", "uma demonstração"], vec![label("method"), accuracy("error"), timing("ns")]);
     /// t.push(vec!["a".into(), 1.5e-9.into(), 12.0.into()]);
     /// assert_eq!(t.to_csv(false), "method,error,ns\na,1.500000e-9,1.200000e1\n");
     /// assert_eq!(t.to_csv(true), "method,error\na,1.500000e-9\n");
@@ -290,13 +299,25 @@ impl Table {
         out
     }
 
-    /// The table as aligned text, with its findings.
+    /// The table as aligned text in `lang`, with its findings: numbers to 4 significant
+    /// figures as the language writes them (decimal comma in Portuguese, powers of ten as
+    /// `× 10⁻⁶`, never e-notation). The column and method names are the CSV's identifiers, the
+    /// same in both languages.
+    ///
+    /// ```
+    /// use luz::report::Lang;
+    /// use luz::study::table::{Table, label, accuracy};
+    /// let mut t = Table::new("demo", ["a demo", "uma demonstração"], vec![label("method"), accuracy("error")]);
+    /// t.push(vec!["a".into(), 1.5e-9.into()]);
+    /// assert!(t.to_text(Lang::Pt).contains("1,5 × 10⁻⁹") && t.to_text(Lang::Pt).contains("uma demonstração"));
+    /// assert!(t.to_text(Lang::En).contains("1.5 × 10⁻⁹") && !t.to_text(Lang::En).contains("e-9"));
+    /// ```
     #[must_use]
-    pub fn to_text(&self) -> String {
+    pub fn to_text(&self, lang: Lang) -> String {
         let cells: Vec<Vec<String>> = self
             .rows
             .iter()
-            .map(|r| r.iter().map(cell_text).collect())
+            .map(|r| r.iter().map(|c| cell_text_in(c, lang)).collect())
             .collect();
         let widths: Vec<usize> = (0..self.columns.len())
             .map(|k| {
@@ -308,7 +329,8 @@ impl Table {
                     .unwrap_or(0)
             })
             .collect();
-        let mut out = format!("{} — {}\n\n", self.family, self.title);
+        let title = lang.pick(self.title, self.title_pt);
+        let mut out = format!("{} — {title}\n\n", self.family);
         let line = |vals: Vec<String>| {
             vals.iter()
                 .enumerate()
@@ -325,14 +347,23 @@ impl Table {
         if !self.findings.is_empty() {
             out.push('\n');
             for f in &self.findings {
-                out += &format!("- {f}\n");
+                out += &format!("- {}\n", f.get(lang));
             }
         }
         out
     }
 }
 
-/// A cell as text: numbers with 4 significant digits.
+/// A cell as `lang` writes it: numbers to 4 significant figures.
+fn cell_text_in(c: &Cell, lang: Lang) -> String {
+    match c {
+        Cell::Text(s) => s.clone(),
+        Cell::Number(x) if x.is_nan() => "—".into(),
+        Cell::Number(x) => lang.num_to(*x, 4),
+    }
+}
+
+/// A cell as text for series names: numbers with 4 significant digits.
 fn cell_text(c: &Cell) -> String {
     match c {
         Cell::Text(s) => s.clone(),

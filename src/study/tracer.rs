@@ -7,6 +7,7 @@
 
 use super::table::{Chart, Table, accuracy, label, timing};
 use crate::image::Image;
+use crate::report::{Lang, Texts};
 use crate::trace::RenderOptions;
 use crate::trace::scene::SceneSpec;
 
@@ -90,7 +91,10 @@ fn rms(a: &Image, b: &Image) -> f64 {
 pub fn study(reps: usize) -> Table {
     let mut t = Table::new(
         "tracer",
-        "the ray tree's depth and the area light's samples against image error and time",
+        [
+            "the ray tree's depth and the area light's samples against image error and time",
+            "a profundidade da árvore de raios e as amostras da luz extensa contra o erro da imagem e o tempo",
+        ],
         vec![
             label("sweep"),
             accuracy("setting"),
@@ -194,26 +198,49 @@ pub fn study(reps: usize) -> Table {
     let secs = t.numbers("seconds_per_frame");
     let d = DEPTHS.len();
     let first_depth = (0..d).find(|&i| err[i] <= 1e-3);
+    let depth_ms: Vec<f64> = secs.iter().map(|s| s * 1e3).collect();
+    let (e3, e4) = (err[3], err[4]);
+    let (a1, a16, a256) = (err[d], err[d + 2], err[d + 4]);
     t.findings = vec![
-        match first_depth {
-            Some(i) => format!(
-                "the glass cube needs depth {} for an rms error ≤ 10⁻³ ({:.1} ms per frame against {:.1} ms at depth 8); the chapter's 3 to 4 levels (§6.8) give {:.1e} and {:.1e}",
-                DEPTHS[i], secs[i] * 1e3, secs[d - 1] * 1e3, err[3], err[4]
-            ),
-            None => "no depth up to 8 reaches an rms error of 10⁻³".into(),
+        Texts::by(|l| {
+            let n = |x: f64| l.num_to(x, 2);
+            match (first_depth, l) {
+                (Some(i), Lang::En) => format!(
+                    "the glass cube needs depth {} for an rms error ≤ 10⁻³ ({} ms per frame against {} ms at depth 8); the chapter's 3 to 4 levels (§6.8) give {} and {}",
+                    DEPTHS[i], n(depth_ms[i]), n(depth_ms[d - 1]), n(e3), n(e4)
+                ),
+                (Some(i), Lang::Pt) => format!(
+                    "o cubo de vidro precisa de profundidade {} para um erro rms ≤ 10⁻³ ({} ms por quadro contra {} ms com profundidade 8); os 3 a 4 níveis do capítulo (§6.8) dão {} e {}",
+                    DEPTHS[i], n(depth_ms[i]), n(depth_ms[d - 1]), n(e3), n(e4)
+                ),
+                (None, Lang::En) => "no depth up to 8 reaches an rms error of 10⁻³".into(),
+                (None, Lang::Pt) => "nenhuma profundidade até 8 alcança um erro rms de 10⁻³".into(),
+            }
+        }),
+        Texts::by(|l| {
+            let n = |x: f64| l.num_to(x, 2);
+            match l {
+                Lang::En => format!(
+                    "area light: rms error {} at 1 sample, {} at 16, {} at 256 — stratified jitter, so faster than the 1/√n of independent samples; 16 samples cost {} ms per frame",
+                    n(a1), n(a16), n(a256), n(depth_ms[d + 2])
+                ),
+                Lang::Pt => format!(
+                    "luz extensa: erro rms {} com 1 amostra, {} com 16, {} com 256 — jitter estratificado, portanto mais rápido que o 1/√n de amostras independentes; 16 amostras custam {} ms por quadro",
+                    n(a1), n(a16), n(a256), n(depth_ms[d + 2])
+                ),
+            }
+        }),
+        Texts {
+            en: "10⁻⁶ is not a meaningful target for an 8-bit image: 10⁻³ (a quarter of a grey level) is used here".into(),
+            pt: "10⁻⁶ não é um alvo significativo para uma imagem de 8 bits: usa-se aqui 10⁻³ (um quarto de nível de cinza)".into(),
         },
-        format!(
-            "area light: rms error {:.1e} at 1 sample, {:.1e} at 16, {:.1e} at 256 — stratified jitter, so faster than the 1/√n of independent samples; 16 samples cost {:.1} ms per frame",
-            err[d], err[d + 2], err[d + 4], secs[d + 2] * 1e3
-        ),
-        "10⁻⁶ is not a meaningful target for an 8-bit image: 10⁻³ (a quarter of a grey level) is used here".into(),
         scale_finding(&t),
     ];
     t
 }
 
 /// Where the BVH starts to pay, and how its cost grows.
-fn scale_finding(t: &Table) -> String {
+fn scale_finding(t: &Table) -> Texts {
     let sweep: Vec<String> = t
         .rows
         .iter()
@@ -235,10 +262,9 @@ fn scale_finding(t: &Table) -> String {
         .count();
     let ms = |x: Option<(f64, f64)>| x.map_or(f64::NAN, |v| v.0 * 1e3);
     let ratio = |name: &str, a: f64, b: f64| ms(at(name, b)) / ms(at(name, a));
-    format!(
-        "BVH: faster than the flat list from {} objects on (the tracer uses it from {}); 1024 spheres {:.2} ms per frame against {:.1} ms flat, 10,000 {:.2} ms against {:.0} ms; from 128 to 10,000 objects the BVH's time grows ×{:.1} (log₂ N grows ×1.9) and the list's ×{:.0}; from 10,000 to 100,000 ×{:.1} (log₂ N ×1.25: the larger tree misses the caches); the images are the same bit for bit where both were rendered ({same} counts)",
-        crossover.map_or("—".into(), |c| c.to_string()),
-        crate::trace::scene::BVH_FROM,
+    let cross = crossover.map_or("—".into(), |c| c.to_string());
+    let from = crate::trace::scene::BVH_FROM;
+    let v = [
         ms(at("objects_bvh", 1024.0)),
         ms(at("objects_flat", 1024.0)),
         ms(at("objects_bvh", 10_000.0)),
@@ -246,5 +272,36 @@ fn scale_finding(t: &Table) -> String {
         ratio("objects_bvh", 128.0, 10_000.0),
         ratio("objects_flat", 128.0, 10_000.0),
         ratio("objects_bvh", 10_000.0, 100_000.0),
-    )
+    ];
+    Texts::by(|l| {
+        let n = |x: f64| {
+            if x.is_finite() {
+                l.num_to(x, 3)
+            } else {
+                "—".into()
+            }
+        };
+        match l {
+            Lang::En => format!(
+                "BVH: faster than the flat list from {cross} objects on (the tracer uses it from {from}); 1024 spheres {} ms per frame against {} ms flat, 10,000 {} ms against {} ms; from 128 to 10,000 objects the BVH's time grows ×{} (log₂ N grows ×1.9) and the list's ×{}; from 10,000 to 100,000 ×{} (log₂ N ×1.25: the larger tree misses the caches); the images are the same bit for bit where both were rendered ({same} counts)",
+                n(v[0]),
+                n(v[1]),
+                n(v[2]),
+                n(v[3]),
+                n(v[4]),
+                n(v[5]),
+                n(v[6])
+            ),
+            Lang::Pt => format!(
+                "BVH: mais rápida que a lista simples a partir de {cross} objetos (o traçador a usa a partir de {from}); 1024 esferas {} ms por quadro contra {} ms na lista, 10 000 {} ms contra {} ms; de 128 a 10 000 objetos o tempo da BVH cresce ×{} (log₂ N cresce ×1,9) e o da lista ×{}; de 10 000 a 100 000 ×{} (log₂ N ×1,25: a árvore maior não cabe nos caches); as imagens são idênticas bit a bit onde as duas foram feitas ({same} contagens)",
+                n(v[0]),
+                n(v[1]),
+                n(v[2]),
+                n(v[3]),
+                n(v[4]),
+                n(v[5]),
+                n(v[6])
+            ),
+        }
+    })
 }

@@ -7,6 +7,7 @@ use super::interleaved_ns_per_call;
 use super::table::{Chart, Table, accuracy, label, timing};
 use crate::intersect::triangle::{TriangleHit, moller_trumbore, watertight};
 use crate::intersect::{Hit, Ray};
+use crate::report::{Lang, Texts};
 use glam::DVec3;
 use std::hint::black_box;
 
@@ -90,7 +91,10 @@ pub(crate) fn cracks(test: Test, offset: f64, shots: &Shots) -> (usize, usize, u
 pub fn study(reps: usize) -> Table {
     let mut t = Table::new(
         "triangle",
-        "ray–triangle: rays through the cracks of a shared edge or vertex, and cost",
+        [
+            "ray–triangle: rays through the cracks of a shared edge or vertex, and cost",
+            "raio–triângulo: raios pelas frestas de uma aresta ou vértice compartilhados, e custo",
+        ],
         vec![
             label("method"),
             accuracy("offset"),
@@ -187,19 +191,38 @@ pub fn study(reps: usize) -> Table {
             .map(|i| edge[i].max(vertex[i]))
             .fold(0.0, f64::max)
     };
+    let (w0, w1) = (100.0 * worst(0), 100.0 * worst(1));
     t.findings = vec![
-        format!(
-            "Möller–Trumbore: {:.2} ns per test, up to {:.1} % of the rays through shared edges or vertices slip through",
-            ns[0],
-            100.0 * worst(0)
-        ),
-        format!(
-            "watertight: {:.2} ns per test ({:.2}× Möller–Trumbore), {:.1} % cracks at every offset",
-            ns[1],
-            ns[1] / ns[0],
-            100.0 * worst(1)
-        ),
-        "a crack is a false miss of the whole mesh, not an error in t: the criterion 10⁻⁶ does not apply; the watertight test is the one with none".into(),
+        Texts::by(|l| {
+            let n = |x: f64| l.num_to(x, 3);
+            match l {
+                Lang::En => format!(
+                    "Möller–Trumbore: {} ns per test, up to {} % of the rays through shared edges or vertices slip through",
+                    n(ns[0]), n(w0)
+                ),
+                Lang::Pt => format!(
+                    "Möller–Trumbore: {} ns por teste, até {} % dos raios por arestas ou vértices compartilhados passam pela fresta",
+                    n(ns[0]), n(w0)
+                ),
+            }
+        }),
+        Texts::by(|l| {
+            let n = |x: f64| l.num_to(x, 3);
+            match l {
+                Lang::En => format!(
+                    "watertight: {} ns per test ({}× Möller–Trumbore), {} % cracks at every offset",
+                    n(ns[1]), n(ns[1] / ns[0]), n(w1)
+                ),
+                Lang::Pt => format!(
+                    "estanque: {} ns por teste ({}× Möller–Trumbore), {} % de frestas em todo deslocamento",
+                    n(ns[1]), n(ns[1] / ns[0]), n(w1)
+                ),
+            }
+        }),
+        Texts {
+            en: "a crack is a false miss of the whole mesh, not an error in t: the criterion 10⁻⁶ does not apply; the watertight test is the one with none".into(),
+            pt: "uma fresta é uma falsa falha da malha inteira, não um erro em t: o critério 10⁻⁶ não se aplica; o teste estanque é o que não tem nenhuma".into(),
+        },
     ];
     t
 }
