@@ -52,6 +52,22 @@ impl OutputFile {
         Ok(out)
     }
 
+    /// [`OutputFile::check`] for an SVG file (`--svg`, `--chart`): a path without the `.svg`
+    /// extension is refused first, naming the flag.
+    pub fn check_svg(flag: &'static str, path: &Path) -> Result<Self, Failure> {
+        if !path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("svg"))
+        {
+            let p = path.display().to_string();
+            return Err(Failure::new(
+                format!("{flag} {p}: the figure is an SVG file (.svg)"),
+                format!("{flag} {p}: a figura é um arquivo SVG (.svg)"),
+            ));
+        }
+        Self::check(flag, path)
+    }
+
     /// [`OutputFile::check`], or stdout for the path `-` (an image piped to another program).
     pub fn check_or_stdout(flag: &'static str, path: &Path) -> Result<Self, Failure> {
         if path.as_os_str() == "-" {

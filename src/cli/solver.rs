@@ -41,15 +41,7 @@ pub fn solve_cmd(
     lang: Lang,
 ) -> Result<String, Failure> {
     let svg = svg
-        .map(|p| {
-            if !p.extension().is_some_and(|e| e.eq_ignore_ascii_case("svg")) {
-                return Err(Failure::new(
-                    format!("--svg {}: the figure is an SVG file (.svg)", p.display()),
-                    format!("--svg {}: a figura é um arquivo SVG (.svg)", p.display()),
-                ));
-            }
-            super::OutputFile::check("--svg", p)
-        })
+        .map(|p| super::OutputFile::check_svg("--svg", p))
         .transpose()?;
     let mut exercises: Vec<Exercise> = Vec::new();
     if let Some(path) = file {

@@ -100,16 +100,8 @@ pub fn radiosity(
     lang: Lang,
 ) -> Result<String, Failure> {
     use luz::radiosity::{FormFactorMethod, RoomSpec};
-    if let Some(p) = chart_path
-        && !p.extension().is_some_and(|e| e.eq_ignore_ascii_case("svg"))
-    {
-        return Err(Failure::new(
-            format!("--chart {}: the chart is an SVG file (.svg)", p.display()),
-            format!("--chart {}: o gráfico é um arquivo SVG (.svg)", p.display()),
-        ));
-    }
     let chart_file = chart_path
-        .map(|p| OutputFile::check("--chart", p))
+        .map(|p| OutputFile::check_svg("--chart", p))
         .transpose()?;
     let text = super::read_input(
         ("room file", "o arquivo da sala"),
@@ -233,16 +225,8 @@ pub fn family(
     quick: bool,
     lang: Lang,
 ) -> Result<String, Failure> {
-    if let Some(p) = chart_path
-        && !p.extension().is_some_and(|e| e.eq_ignore_ascii_case("svg"))
-    {
-        return Err(Failure::new(
-            format!("--chart {}: the chart is an SVG file (.svg)", p.display()),
-            format!("--chart {}: o gráfico é um arquivo SVG (.svg)", p.display()),
-        ));
-    }
     let chart_file = chart_path
-        .map(|p| OutputFile::check("--chart", p))
+        .map(|p| OutputFile::check_svg("--chart", p))
         .transpose()?;
     let table = run_family(name, quick)?;
     if let Some(file) = chart_file {
@@ -326,16 +310,7 @@ pub fn hemicube(
     svg: &std::path::Path,
     lang: luz::report::Lang,
 ) -> Result<String, Failure> {
-    if !svg
-        .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("svg"))
-    {
-        return Err(Failure::new(
-            format!("--svg {}: the figure is an SVG file (.svg)", svg.display()),
-            format!("--svg {}: a figura é um arquivo SVG (.svg)", svg.display()),
-        ));
-    }
-    let out = OutputFile::check("--svg", svg)?;
+    let out = OutputFile::check_svg("--svg", svg)?;
     let h = luz::radiosity::hemicube::Hemicube::new(resolution)
         .map_err(|e| Failure::by(|l| format!("--resolution {resolution}: {}", e.message(l))))?;
     write_atomically(&out, luz::figure::hemicube_cells(&h, lang).as_bytes())?;

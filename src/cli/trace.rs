@@ -111,15 +111,7 @@ pub fn run(a: &Args) -> Result<String, Failure> {
     let svg = a
         .svg
         .as_deref()
-        .map(|p| {
-            if !p.extension().is_some_and(|e| e.eq_ignore_ascii_case("svg")) {
-                return Err(Failure::new(
-                    format!("--svg {}: the figure is an SVG file (.svg)", p.display()),
-                    format!("--svg {}: a figura é um arquivo SVG (.svg)", p.display()),
-                ));
-            }
-            OutputFile::check("--svg", p)
-        })
+        .map(|p| OutputFile::check_svg("--svg", p))
         .transpose()?;
     let image_format = a.output.as_deref().map(ImageFormat::of).transpose()?;
     let output = a

@@ -26,28 +26,18 @@ use crate::report::Lang;
 /// ```
 #[must_use]
 pub fn gift_escape(text: &str) -> String {
-    let mut out = String::with_capacity(text.len() + text.len() / 8);
-    let mut start = 0;
-    // The special characters are ASCII, so byte positions are character boundaries.
-    for (i, b) in text.bytes().enumerate() {
-        let escaped = match b {
-            b'\\' => "\\\\",
-            b'~' => "\\~",
-            b'=' => "\\=",
-            b'#' => "\\#",
-            b'{' => "\\{",
-            b'}' => "\\}",
-            b':' => "\\:",
-            b'\n' => "\\n",
-            b'\r' => "",
-            _ => continue,
-        };
-        out.push_str(&text[start..i]);
-        out.push_str(escaped);
-        start = i + 1;
-    }
-    out.push_str(&text[start..]);
-    out
+    super::escape_bytes(text, |b| match b {
+        b'\\' => Some("\\\\"),
+        b'~' => Some("\\~"),
+        b'=' => Some("\\="),
+        b'#' => Some("\\#"),
+        b'{' => Some("\\{"),
+        b'}' => Some("\\}"),
+        b':' => Some("\\:"),
+        b'\n' => Some("\\n"),
+        b'\r' => Some(""),
+        _ => None,
+    })
 }
 
 /// The variants as GIFT, a category per exercise in the order they come.

@@ -298,6 +298,22 @@ pub(crate) fn header(variants: &[Variant], lang: Lang) -> String {
     )
 }
 
+/// `text` with each ASCII byte that `replace` maps replaced by its text, the rest copied in
+/// runs: the escaping of the quiz formats.
+pub(crate) fn escape_bytes(text: &str, replace: impl Fn(u8) -> Option<&'static str>) -> String {
+    let mut out = String::with_capacity(text.len() + text.len() / 8);
+    let mut start = 0;
+    for (i, b) in text.bytes().enumerate() {
+        // The replaced bytes are ASCII, so byte positions are character boundaries.
+        let Some(with) = replace(b) else { continue };
+        out.push_str(&text[start..i]);
+        out.push_str(with);
+        start = i + 1;
+    }
+    out.push_str(&text[start..]);
+    out
+}
+
 /// `write` applied to each variant, on all cores, in order.
 pub(crate) fn in_parallel(
     variants: &[Variant],
