@@ -154,3 +154,26 @@ fn the_hemicube_figure_matches_the_library() {
         p.display()
     );
 }
+
+/// The tracer chapter's ray-tree figure is what `luz trace exercises/scenes/four-spheres.json
+/// --explain 400,400 --svg F.svg` draws (regenerate with `LUZ_BLESS=1`).
+#[test]
+fn the_ray_tree_figure_matches_the_tracer() {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(root.join("exercises/scenes/four-spheres.json")).unwrap();
+    let scene = luz::trace::scene::SceneSpec::from_json(&text)
+        .unwrap()
+        .build()
+        .unwrap();
+    let want = scene.explain_svg(400, 400, None, Lang::En).unwrap();
+    let p = root.join("book/src/images/ray-tree.svg");
+    if std::env::var_os("LUZ_BLESS").is_some() {
+        std::fs::write(&p, &want).unwrap();
+    }
+    assert_eq!(
+        std::fs::read_to_string(&p).ok().as_deref(),
+        Some(want.as_str()),
+        "{} differs from the tracer's: run LUZ_BLESS=1 cargo test --test book_pages",
+        p.display()
+    );
+}
