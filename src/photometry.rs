@@ -336,16 +336,14 @@ pub fn equidistant_source_distance(
     if r < h {
         let most = i / (h * h);
         return Err(crate::Error::invalid(
-            "E",
+            crate::report::Texts::by(|l| format!("E = {} lux", l.num(e))),
             crate::report::Texts::by(|l| match l {
                 crate::report::Lang::En => format!(
-                    "= {} lux is more than the sources give anywhere on the floor (at most {} lux, right below them)",
-                    l.num(e),
+                    "is more than the sources give anywhere on the floor (at most {} lux, right below them)",
                     l.num(most)
                 ),
                 crate::report::Lang::Pt => format!(
-                    "= {} lux é mais do que as fontes dão em qualquer ponto do piso (no máximo {} lux, logo abaixo delas)",
-                    l.num(e),
+                    "é mais do que as fontes dão em qualquer ponto do piso (no máximo {} lux, logo abaixo delas)",
                     l.num(most)
                 ),
             }),

@@ -138,14 +138,19 @@ fn stress(seed: u64, n: u32, list: &[&str], json: bool, lang: Lang) -> Result<St
         lang.pick("seed", "semente")
     );
     for r in &reports {
+        let refused = match (r.redrawn == 1, lang) {
+            (true, Lang::En) => "draw refused",
+            (false, Lang::En) => "draws refused",
+            (true, Lang::Pt) => "sorteio recusado",
+            (false, Lang::Pt) => "sorteios recusados",
+        };
         out += &format!(
-            "\n{} {}: {} {}, {} {}\n",
+            "\n{} {}: {} {}, {} {refused}\n",
             lang.pick("Exercise", "Exercício"),
             r.id,
             r.variants,
             lang.pick("variants kept", "variantes mantidas"),
             r.redrawn,
-            lang.pick("draws refused", "sorteios recusados")
         );
         for a in &r.answers {
             let unit = if a.unit.is_empty() {
