@@ -61,7 +61,7 @@ enum Command {
         /// The seed: the same seed gives the same variants, byte for byte, on every machine.
         #[arg(long)]
         seed: u64,
-        /// Variants of each exercise (one per student).
+        /// Variants of each exercise (one per student), 1 to 10,000.
         #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=10_000))]
         variants: u32,
         /// The exercises, comma-separated (default: all 22), in the order they are asked.
@@ -76,8 +76,8 @@ enum Command {
         /// The worked solutions of the same variants instead of the exam (latex, markdown).
         #[arg(long)]
         solutions: bool,
-        /// Draw N variants of each exercise and report each answer's range and every refused
-        /// (degenerate) draw, instead of a quiz.
+        /// Draw N variants of each exercise (1 to 100,000) and report each answer's range and
+        /// every refused (degenerate) draw, instead of a quiz.
         #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=100_000))]
         stress: Option<u32>,
         /// The stress test's report as JSON.
