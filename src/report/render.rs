@@ -124,13 +124,21 @@ pub fn render(
 }
 
 pub(crate) fn check_finite(s: &Solution) -> crate::Result<()> {
-    // The given most likely to blame: the largest in magnitude (a non-finite result comes from
-    // an overflow), named with its value as the user wrote it.
-    let suspect = s
-        .givens
-        .iter()
-        .filter(|g| g.value.magnitude() > 0.0)
-        .max_by(|a, b| a.value.magnitude().total_cmp(&b.value.magnitude()));
+    // The given most likely to blame, named with its value as the user wrote it: the largest
+    // in magnitude (an overflow), or the smallest where it is tiny and the largest is not (a
+    // division by it).
+    let sized = || s.givens.iter().filter(|g| g.value.magnitude() > 0.0);
+    let largest = sized().max_by(|a, b| a.value.magnitude().total_cmp(&b.value.magnitude()));
+    let smallest = sized().min_by(|a, b| a.value.magnitude().total_cmp(&b.value.magnitude()));
+    let suspect = match (largest, smallest) {
+        (Some(big), Some(small))
+            if big.value.magnitude() < 1e150 && small.value.magnitude() < 1e-150 =>
+        {
+            Some((small, true))
+        }
+        (Some(big), _) => Some((big, false)),
+        _ => None,
+    };
     let bad = |what: Texts| {
         Err(crate::Error::invalid(
             what,
@@ -141,18 +149,18 @@ pub(crate) fn check_finite(s: &Solution) -> crate::Result<()> {
                         "não é um número finito: algum dado é grande (ou pequeno) demais para ele",
                     )
                     .to_string();
-                if let Some(g) = suspect {
+                if let Some((g, tiny)) = suspect {
                     let unit = if g.unit.is_empty() {
                         String::new()
                     } else {
                         format!(" {}", g.unit)
                     };
-                    m += &format!(
-                        " ({} {} = {}{unit})",
-                        l.pick("the largest given is", "o maior dado é"),
-                        g.name,
-                        g.value.inline(l)
-                    );
+                    let which = if tiny {
+                        l.pick("the smallest given is", "o menor dado é")
+                    } else {
+                        l.pick("the largest given is", "o maior dado é")
+                    };
+                    m += &format!(" ({which} {} = {}{unit})", g.name, g.value.inline(l));
                 }
                 m
             }),

@@ -307,6 +307,9 @@ fn run(exercise: &Exercise, specs: &[Spec], solve: SolveFn, lang: Lang) -> Resul
         exercise.statement.get(lang).to_string(),
     );
     s.givens = givens(exercise, lang);
+    // A result that overflowed is refused here, naming the step and the given to blame, so
+    // that no caller of the library receives a non-finite number.
+    crate::report::render::check_finite(&s)?;
     Ok(s)
 }
 
