@@ -77,11 +77,14 @@ struct Figure {
     frame: Option<(DVec2, DVec2)>,
 }
 
-/// `text` with XML's special characters escaped.
-fn escape(text: &str) -> String {
-    text.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
+/// `text` for an SVG `<text>` element: `&`, `<` and `>` escaped (quotes need none there).
+fn text_escape(text: &str) -> String {
+    crate::report::render::escape_bytes(text, |b| match b {
+        b'&' => Some("&amp;"),
+        b'<' => Some("&lt;"),
+        b'>' => Some("&gt;"),
+        _ => None,
+    })
 }
 
 impl Figure {
@@ -258,7 +261,7 @@ impl Figure {
                     p.x + 0.0,
                     p.y - 8.0,
                     pen.colour(),
-                    escape(text)
+                    text_escape(text)
                 );
             }
         }
@@ -268,7 +271,7 @@ impl Figure {
                 "<text x=\"{:.1}\" y=\"{:.1}\" fill=\"#333\" text-anchor=\"middle\">{}</text>",
                 width / 2.0,
                 height - 12.0 - 18.0 * (lines.len() - 1 - k) as f64,
-                escape(line)
+                text_escape(line)
             );
         }
         out + "</svg>\n"
@@ -277,42 +280,32 @@ impl Figure {
 
 /// A given's numbers, from the solution's list of givens.
 fn given(s: &Solution, name: &str) -> Option<Vec<f64>> {
-    match &s.givens.iter().find(|g| g.name == name)?.value {
-        Value::Number(x) => Some(vec![*x]),
-        Value::Vector(v) => Some(v.clone()),
-        _ => None,
-    }
+    let v = &s.given(name)?.value;
+    matches!(v, Value::Number(_) | Value::Vector(_)).then(|| v.numbers().collect())
 }
 
 fn number(s: &Solution, name: &str) -> Option<f64> {
-    given(s, name)?.first().copied()
+    s.given(name)?.value.as_number()
 }
 
 fn vec3(s: &Solution, name: &str) -> Option<DVec3> {
-    let v = given(s, name)?;
-    (v.len() == 3).then(|| DVec3::new(v[0], v[1], v[2]))
+    s.given(name)?.value.as_vec3()
 }
 
 fn answer<'a>(s: &'a Solution, key: &str) -> Option<&'a Value> {
-    s.answers.iter().find(|a| a.key == key).map(|a| &a.value)
+    s.answer(key).map(|a| &a.value)
 }
 
 fn answer_number(s: &Solution, key: &str) -> Option<f64> {
-    match answer(s, key)? {
-        Value::Number(x) => Some(*x),
-        _ => None,
-    }
+    answer(s, key)?.as_number()
 }
 
 fn answer_point(s: &Solution, key: &str) -> Option<DVec3> {
-    match answer(s, key)? {
-        Value::Vector(v) if v.len() == 3 => Some(DVec3::new(v[0], v[1], v[2])),
-        _ => None,
-    }
+    answer(s, key)?.as_vec3()
 }
 
 fn text_given(s: &Solution, name: &str) -> Option<String> {
-    match &s.givens.iter().find(|g| g.name == name)?.value {
+    match &s.given(name)?.value {
         Value::Text(t) => Some(t.clone()),
         _ => None,
     }
@@ -776,12 +769,19 @@ fn frusta(s: &Solution, lang: Lang) -> Option<String> {
     ] {
         let (p, t) = (vec3(s, pos)?, vec3(s, target)?);
         let size = given(s, size)?;
-        let aspect = size.first()? / size.get(1)?;
-        let forward = (t - p).try_normalize()?;
-        let right = forward.cross(DVec3::Y).try_normalize()?;
-        let up = right.cross(forward);
-        let tv = (number(s, fov)?.to_radians() / 2.0).tan();
-        let th = tv * aspect;
+        // The solver's camera (its up is y), whose frame the frustum is drawn in.
+        let camera = crate::camera::Camera::new(
+            p,
+            t,
+            DVec3::Y,
+            number(s, fov)?,
+            *size.first()? as usize,
+            *size.get(1)? as usize,
+        )
+        .ok()?;
+        let (right, up, forward) = camera.frame();
+        let tv = (camera.vfov.to_radians() / 2.0).tan();
+        let th = tv * camera.aspect();
         let reach = 1.4 * (t - p).length();
         let corners: Vec<DVec2> = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]
             .iter()

@@ -57,33 +57,7 @@ enum Command {
     },
     /// Draw per-student variants from a seed: an exam sheet and its matching key (LaTeX,
     /// Markdown), a Moodle XML or GIFT quiz, or JSON; or a stress test of the draws.
-    Quiz {
-        /// The seed: the same seed gives the same variants, byte for byte, on every machine.
-        #[arg(long)]
-        seed: u64,
-        /// Variants of each exercise (one per student), 1 to 10,000.
-        #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=10_000))]
-        variants: u32,
-        /// The exercises, comma-separated (default: all 22), in the order they are asked.
-        #[arg(long, value_delimiter = ',', value_name = "ID,ID,…")]
-        exercises: Vec<String>,
-        /// Output format.
-        #[arg(long, value_enum, default_value_t = cli::quiz::QuizFormat::Markdown)]
-        format: cli::quiz::QuizFormat,
-        /// The answer key of the same variants instead of the exam (latex, markdown).
-        #[arg(long)]
-        key: bool,
-        /// The worked solutions of the same variants instead of the exam (latex, markdown).
-        #[arg(long)]
-        solutions: bool,
-        /// Draw N variants of each exercise (1 to 100,000) and report each answer's range and
-        /// every refused (degenerate) draw, instead of a quiz.
-        #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=100_000))]
-        stress: Option<u32>,
-        /// The stress test's report as JSON.
-        #[arg(long)]
-        json: bool,
-    },
+    Quiz(cli::quiz::QuizArgs),
     /// Check answers to an exercise: right within the tolerance, or which known mistake gives
     /// them (exit code 1 if one is wrong). With no answers, list the answers' keys.
     Check {
@@ -413,28 +387,7 @@ fn main() -> ExitCode {
             lang,
         ),
         Command::Key { sets, out } => cli::solver::key(&sets, out.format(), lang),
-        Command::Quiz {
-            seed,
-            variants,
-            exercises,
-            format,
-            key,
-            solutions,
-            stress,
-            json,
-        } => cli::quiz::quiz(
-            &cli::quiz::QuizArgs {
-                seed,
-                variants,
-                exercises,
-                format,
-                key,
-                solutions,
-                stress,
-                json,
-            },
-            lang,
-        ),
+        Command::Quiz(args) => cli::quiz::quiz(&args, lang),
         Command::Check {
             id,
             answers,

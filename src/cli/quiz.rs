@@ -23,23 +23,33 @@ pub enum QuizFormat {
     Json,
 }
 
-/// What `luz quiz` was asked, checked.
+/// What `luz quiz` takes: each flag's documentation is its `--help`.
+#[derive(clap::Args, Debug)]
 pub struct QuizArgs {
-    /// The seed.
+    /// The seed: the same seed gives the same variants, byte for byte, on every machine.
+    #[arg(long)]
     pub seed: u64,
-    /// Variants per exercise.
+    /// Variants of each exercise (one per student), 1 to 10,000.
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=10_000))]
     pub variants: u32,
-    /// The exercises (empty: all 22).
+    /// The exercises, comma-separated (default: all 22), in the order they are asked.
+    #[arg(long, value_delimiter = ',', value_name = "ID,ID,…")]
     pub exercises: Vec<String>,
-    /// The format.
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = QuizFormat::Markdown)]
     pub format: QuizFormat,
-    /// The key instead of the exam.
+    /// The answer key of the same variants instead of the exam (latex, markdown).
+    #[arg(long)]
     pub key: bool,
-    /// The worked solutions instead of the exam.
+    /// The worked solutions of the same variants instead of the exam (latex, markdown).
+    #[arg(long)]
     pub solutions: bool,
-    /// A stress test of N draws per exercise instead of a quiz.
+    /// Draw N variants of each exercise (1 to 100,000) and report each answer's range and
+    /// every refused (degenerate) draw, instead of a quiz.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=100_000))]
     pub stress: Option<u32>,
-    /// JSON for the stress test.
+    /// The stress test's report as JSON.
+    #[arg(long)]
     pub json: bool,
 }
 

@@ -15,7 +15,7 @@
 //! ```
 
 use super::Variant;
-use super::moodle::{graded, solution_html, xml_escape};
+use super::moodle::{graded, solution_html, statement_html, xml_escape};
 use super::plain_number;
 use crate::report::Lang;
 
@@ -26,7 +26,7 @@ use crate::report::Lang;
 /// ```
 #[must_use]
 pub fn gift_escape(text: &str) -> String {
-    super::escape_bytes(text, |b| match b {
+    crate::report::render::escape_bytes(text, |b| match b {
         b'\\' => Some("\\\\"),
         b'~' => Some("\\~"),
         b'=' => Some("\\="),
@@ -60,16 +60,7 @@ pub fn gift(variants: &[Variant], lang: Lang) -> String {
 fn questions(v: &Variant, lang: Lang) -> String {
     let mut out = String::new();
     let parts = graded(&v.solution, &v.mistakes);
-    let statement = format!(
-        "<p>{}</p><p><small>luz — {} {}, {} {} ({} {})</small></p>",
-        xml_escape(&v.solution.statement),
-        lang.pick("seed", "semente"),
-        v.seed,
-        lang.pick("variant", "variante"),
-        v.number,
-        lang.pick("exercise", "exercício"),
-        v.exercise.id
-    );
+    let statement = statement_html(v, lang);
     let feedback = gift_escape(&solution_html(&v.solution, lang));
     let name = |part: Option<(usize, usize)>| {
         let p = part.map_or(String::new(), |(i, n)| {

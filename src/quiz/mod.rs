@@ -107,18 +107,18 @@ fn drawn(base: &Exercise, rng: &mut SplitMix64) -> Exercise {
 /// [min, max].
 pub(crate) fn failed<'a>(s: &Solution, conditions: &'a [Condition]) -> Option<&'a Condition> {
     conditions.iter().find(|c| {
-        let Some(a) = s.answers.iter().find(|a| a.key == c.answer) else {
+        let Some(a) = s.answer(&c.answer) else {
             return true;
         };
-        let numbers: Vec<f64> = match &a.value {
-            Value::Number(x) => vec![*x],
-            Value::Vector(v) => v.clone(),
-            Value::Points(p) => p.iter().flat_map(|l| l.value.clone()).collect(),
-            _ => return true,
-        };
-        numbers.iter().any(|&x| {
-            c.min.is_some_and(|m| x < m) || c.max.is_some_and(|m| x > m) || !x.is_finite()
-        })
+        if !matches!(
+            a.value,
+            Value::Number(_) | Value::Vector(_) | Value::Points(_)
+        ) {
+            return true;
+        }
+        a.value
+            .numbers()
+            .any(|x| c.min.is_some_and(|m| x < m) || c.max.is_some_and(|m| x > m) || !x.is_finite())
     })
 }
 
@@ -298,22 +298,6 @@ pub(crate) fn header(variants: &[Variant], lang: Lang) -> String {
     )
 }
 
-/// `text` with each ASCII byte that `replace` maps replaced by its text, the rest copied in
-/// runs: the escaping of the quiz formats.
-pub(crate) fn escape_bytes(text: &str, replace: impl Fn(u8) -> Option<&'static str>) -> String {
-    let mut out = String::with_capacity(text.len() + text.len() / 8);
-    let mut start = 0;
-    for (i, b) in text.bytes().enumerate() {
-        // The replaced bytes are ASCII, so byte positions are character boundaries.
-        let Some(with) = replace(b) else { continue };
-        out.push_str(&text[start..i]);
-        out.push_str(with);
-        start = i + 1;
-    }
-    out.push_str(&text[start..]);
-    out
-}
-
 /// `write` applied to each variant, on all cores, in order.
 pub(crate) fn in_parallel(
     variants: &[Variant],
@@ -392,17 +376,11 @@ pub fn stress(base: &Exercise, seed: u64, count: u32, lang: Lang) -> Result<Stre
             }
         })?;
         redrawn += r;
-        for a in &s.answers {
-            let numbers: Vec<f64> = match &a.value {
-                Value::Number(x) => vec![*x],
-                Value::Vector(v) => v.clone(),
-                Value::Points(p) => p.iter().flat_map(|l| l.value.clone()).collect(),
-                Value::Matrix(m) => m.iter().flatten().copied().collect(),
-                _ => continue,
-            };
-            let (lo, hi) = numbers
-                .iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &x| {
+        for a in s.answers.iter().filter(|a| a.tolerance.is_some()) {
+            let (lo, hi) = a
+                .value
+                .numbers()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| {
                     (l.min(x), h.max(x))
                 });
             match answers.iter_mut().find(|r| r.key == a.key) {

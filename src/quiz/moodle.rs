@@ -24,18 +24,7 @@ use super::{Variant, graded_numbers, plain_number};
 use crate::report::{Lang, Solution, Value};
 use crate::solver::mistakes::Mistake;
 
-/// `text` with XML's five special characters escaped.
-#[must_use]
-pub fn xml_escape(text: &str) -> String {
-    super::escape_bytes(text, |b| match b {
-        b'&' => Some("&amp;"),
-        b'<' => Some("&lt;"),
-        b'>' => Some("&gt;"),
-        b'"' => Some("&quot;"),
-        b'\'' => Some("&apos;"),
-        _ => None,
-    })
-}
+pub use crate::report::render::xml_escape;
 
 /// HTML as the content of a Moodle `<text>` element: a CDATA section (as Moodle's own export
 /// writes it), with any `]]>` in it split across two sections.
@@ -134,7 +123,7 @@ pub(crate) fn solution_html(s: &Solution, lang: Lang) -> String {
 }
 
 /// The statement and the seed line, as HTML.
-fn statement_html(v: &Variant, lang: Lang) -> String {
+pub(crate) fn statement_html(v: &Variant, lang: Lang) -> String {
     format!(
         "<p>{}</p><p><small>luz — {} {}, {} {} ({} {})</small></p>",
         xml_escape(&v.solution.statement),

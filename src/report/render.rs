@@ -746,6 +746,35 @@ pub(crate) fn latex_solution(s: &Solution, lang: Lang) -> String {
     out
 }
 
+/// `text` with each ASCII byte that `replace` maps replaced by its text, the rest copied in
+/// runs: the escaping of the quiz formats.
+pub(crate) fn escape_bytes(text: &str, replace: impl Fn(u8) -> Option<&'static str>) -> String {
+    let mut out = String::with_capacity(text.len() + text.len() / 8);
+    let mut start = 0;
+    for (i, b) in text.bytes().enumerate() {
+        // The replaced bytes are ASCII, so byte positions are character boundaries.
+        let Some(with) = replace(b) else { continue };
+        out.push_str(&text[start..i]);
+        out.push_str(with);
+        start = i + 1;
+    }
+    out.push_str(&text[start..]);
+    out
+}
+
+/// `text` with XML's five special characters escaped.
+#[must_use]
+pub fn xml_escape(text: &str) -> String {
+    escape_bytes(text, |b| match b {
+        b'&' => Some("&amp;"),
+        b'<' => Some("&lt;"),
+        b'>' => Some("&gt;"),
+        b'"' => Some("&quot;"),
+        b'\'' => Some("&apos;"),
+        _ => None,
+    })
+}
+
 /// The answer key as one LaTeX document.
 fn latex_document(solutions: &[Solution], lang: Lang) -> String {
     let mut out = latex_preamble(words(lang).key, lang);

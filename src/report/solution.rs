@@ -181,6 +181,24 @@ pub struct Solution {
 }
 
 impl Solution {
+    /// The answer with stable key `key`, if any.
+    ///
+    /// ```
+    /// let s = luz::solver::solve(&luz::solver::builtin("6.8")?, luz::report::Lang::Pt)?;
+    /// assert_eq!(s.answer("distance_1").unwrap().value.as_number(), Some(4.0));
+    /// # Ok::<(), luz::Error>(())
+    /// ```
+    #[must_use]
+    pub fn answer(&self, key: &str) -> Option<&Answer> {
+        self.answers.iter().find(|a| a.key == key)
+    }
+
+    /// The given called `name`, as the solution lists it, if any.
+    #[must_use]
+    pub fn given(&self, name: &str) -> Option<&GivenLine> {
+        self.givens.iter().find(|g| g.name == name)
+    }
+
     /// `true` if every number in its givens, steps and answers is finite.
     ///
     /// ```

@@ -77,8 +77,44 @@ impl Value {
         self.numbers().fold(0.0, |m, x| m.max(x.abs()))
     }
 
-    /// Every number it holds, in order.
-    fn numbers(&self) -> Box<dyn Iterator<Item = f64> + '_> {
+    /// The number, if it is one.
+    ///
+    /// ```
+    /// use luz::report::Value;
+    /// assert_eq!(Value::Number(2.0).as_number(), Some(2.0));
+    /// assert_eq!(Value::Vector(vec![2.0]).as_number(), None);
+    /// ```
+    #[must_use]
+    pub fn as_number(&self) -> Option<f64> {
+        match self {
+            Value::Number(x) => Some(*x),
+            _ => None,
+        }
+    }
+
+    /// The 3-vector, if it is one (a point or a direction).
+    ///
+    /// ```
+    /// use luz::report::Value;
+    /// assert_eq!(Value::Vector(vec![1.0, 2.0, 3.0]).as_vec3(), Some(glam::DVec3::new(1.0, 2.0, 3.0)));
+    /// assert_eq!(Value::Vector(vec![1.0, 2.0]).as_vec3(), None);
+    /// ```
+    #[must_use]
+    pub fn as_vec3(&self) -> Option<glam::DVec3> {
+        match self {
+            Value::Vector(v) if v.len() == 3 => Some(glam::DVec3::new(v[0], v[1], v[2])),
+            _ => None,
+        }
+    }
+
+    /// Every number it holds, in order (none for words).
+    ///
+    /// ```
+    /// use luz::report::Value;
+    /// let p = Value::points([("a", vec![1.0, 2.0]), ("b", vec![3.0])]);
+    /// assert_eq!(p.numbers().collect::<Vec<_>>(), [1.0, 2.0, 3.0]);
+    /// ```
+    pub fn numbers(&self) -> Box<dyn Iterator<Item = f64> + '_> {
         match self {
             Value::Number(x) => Box::new(std::iter::once(*x)),
             Value::Vector(v) => Box::new(v.iter().copied()),

@@ -26,6 +26,7 @@
 use super::exercise::{Exercise, GivenValue};
 use crate::intersect::Ray;
 use crate::intersect::sphere::Sphere;
+use crate::photometry::{cone_solid_angle, flux_from_intensity, intensity_from_flux};
 use crate::report::{Lang, Solution, Value};
 use glam::DVec3;
 use serde::Serialize;
@@ -61,15 +62,8 @@ fn vec3(e: &Exercise, name: &str) -> Option<DVec3> {
     (v.len() == 3).then(|| DVec3::new(v[0], v[1], v[2]))
 }
 
-fn answer<'a>(s: &'a Solution, key: &str) -> Option<&'a Value> {
-    s.answers.iter().find(|a| a.key == key).map(|a| &a.value)
-}
-
 fn answer_number(s: &Solution, key: &str) -> Option<f64> {
-    match answer(s, key)? {
-        Value::Number(x) => Some(*x),
-        _ => None,
-    }
+    s.answer(key)?.value.as_number()
 }
 
 /// Collects mistakes, keeping those that differ from the right answer beyond its tolerance.
@@ -81,7 +75,7 @@ struct Found<'a> {
 
 impl Found<'_> {
     fn add(&mut self, key: &'static str, answer: &str, value: Value, en: &str, pt: &str) {
-        let Some(right) = self.solution.answers.iter().find(|a| a.key == answer) else {
+        let Some(right) = self.solution.answer(answer) else {
             return;
         };
         if !value.is_finite() || same(&right.value, &value, right.tolerance) {
@@ -222,6 +216,11 @@ fn swapped(e: &Exercise, f: &mut Found) {
     }
 }
 
+/// The hemisphere's solid angle, 2π sr: a cone of half-angle 90°.
+fn hemisphere() -> Option<f64> {
+    cone_solid_angle(std::f64::consts::FRAC_PI_2).ok()
+}
+
 /// The mistakes particular to one exercise.
 fn particular(e: &Exercise, f: &mut Found) {
     let s = f.solution;
@@ -229,14 +228,14 @@ fn particular(e: &Exercise, f: &mut Found) {
         "6.1" => f.number(
             "hemisphere_solid_angle",
             "flux",
-            number(e, "I").map(|i| 2.0 * std::f64::consts::PI * i),
+            number(e, "I").and_then(|i| flux_from_intensity(i, hemisphere()?).ok()),
             "the hemisphere's 2π sr used for the whole sphere's 4π sr",
             "os 2π sr do hemisfério usados no lugar dos 4π sr da esfera",
         ),
         "6.2" => f.number(
             "hemisphere_solid_angle",
             "intensity",
-            number(e, "Phi").map(|p| p / (2.0 * std::f64::consts::PI)),
+            number(e, "Phi").and_then(|p| intensity_from_flux(p, hemisphere()?).ok()),
             "the hemisphere's 2π sr used for the whole sphere's 4π sr",
             "os 2π sr do hemisfério usados no lugar dos 4π sr da esfera",
         ),
@@ -399,7 +398,7 @@ pub fn check(
     use crate::error::Error;
     use crate::report::Texts;
     let keys: Vec<&str> = solution.answers.iter().map(|a| a.key.as_str()).collect();
-    let Some(a) = solution.answers.iter().find(|a| a.key == key) else {
+    let Some(a) = solution.answer(key) else {
         return Err(Error::invalid(
             format!("{key}={text}"),
             Texts::by(|l| {

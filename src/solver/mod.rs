@@ -161,15 +161,27 @@ pub fn solve(exercise: &Exercise, lang: Lang) -> Result<Solution> {
     let exercise = exercise.in_units_of(chapter)?;
     let mut s = run(&exercise, e.specs, e.solve, lang)?;
     // The givens changed from the chapter's: marked with its value, and in the statement.
-    let mut changed = Vec::new();
-    for (line, g) in s.givens.iter_mut().zip(&exercise.givens) {
-        if let Some(c) = chapter.given(&g.name).filter(|c| c.value != g.value) {
+    let changed = changed_givens(&exercise, chapter);
+    for line in s.givens.iter_mut() {
+        if let Some(c) = chapter
+            .given(&line.name)
+            .filter(|_| changed.contains(&line.name.as_str()))
+        {
             line.chapter = Some(given_value(&c.value));
-            changed.push(g.name.as_str());
         }
     }
     s.statement = statement(&exercise, &changed, lang, false);
     Ok(s)
+}
+
+/// The names of `exercise`'s givens whose values differ from `chapter`'s.
+fn changed_givens<'a>(exercise: &'a Exercise, chapter: &Exercise) -> Vec<&'a str> {
+    exercise
+        .givens
+        .iter()
+        .filter(|g| chapter.given(&g.name).is_some_and(|c| c.value != g.value))
+        .map(|g| g.name.as_str())
+        .collect()
 }
 
 /// Exercise 6.21's quadrilateral (a diamond; its first three vertices are the triangle), for
@@ -193,13 +205,12 @@ pub(crate) fn exercise_6_21_quad() -> [glam::DVec2; 4] {
 pub fn complete_statement(exercise: &Exercise, lang: Lang) -> Result<String> {
     let chapter = chapter(entry(&exercise.id)?)?;
     let exercise = exercise.in_units_of(chapter)?;
-    let changed: Vec<&str> = exercise
-        .givens
-        .iter()
-        .filter(|g| chapter.given(&g.name).is_some_and(|c| c.value != g.value))
-        .map(|g| g.name.as_str())
-        .collect();
-    Ok(statement(&exercise, &changed, lang, true))
+    Ok(statement(
+        &exercise,
+        &changed_givens(&exercise, chapter),
+        lang,
+        true,
+    ))
 }
 
 /// The statement with its placeholders filled: `{NAME|text}` is the chapter's `text` while the
