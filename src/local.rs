@@ -420,6 +420,48 @@ pub fn light_contribution(
     contribution(material, light, n, v, specular)
 }
 
+/// [`light_contribution`] for what a light source delivers ([`Incidence`]): its L is unit and
+/// its intensity finite and ≥ 0 by the light's construction, so neither is checked or
+/// normalised again — the tracer's inner loop. N and V unit, as for [`light_contribution`].
+/// Errors: L = −V with Blinn (no halfway vector).
+///
+/// ```
+/// use luz::light::{Attenuation, PointLight};
+/// use luz::local::{incidence_contribution, light_contribution, LightTerm, Material, Specular};
+/// use glam::DVec3;
+/// let m = Material::new(0.0, 0.5, 0.5, 10.0)?;
+/// let inc = PointLight::new(DVec3::new(1.0, 2.0, 0.0), 4.0, Attenuation::None)?.incidence(DVec3::ZERO)?;
+/// let c = incidence_contribution(&m, &inc, DVec3::Y, DVec3::Y, Specular::Phong)?;
+/// let checked = light_contribution(&m, &LightTerm::from_incidence(&inc), DVec3::Y, DVec3::Y, Specular::Phong)?;
+/// // L is unit already: normalising it again moves it by an ulp at most.
+/// assert!((c.diffuse - checked.diffuse).abs() < 1e-14 * checked.diffuse);
+/// assert!((c.specular - checked.specular).abs() < 1e-13 * checked.specular);
+/// assert!(c.diffuse > 0.8 && c.specular > 0.0);
+/// # Ok::<(), luz::Error>(())
+/// ```
+pub fn incidence_contribution(
+    material: &Material,
+    incidence: &Incidence,
+    n: DVec3,
+    v: DVec3,
+    specular: Specular,
+) -> Result<LightContribution> {
+    let i = incidence.intensity;
+    terms(
+        material,
+        [i, i],
+        incidence.to_light,
+        n,
+        v,
+        specular,
+        |l, v| {
+            (l + v).try_normalize().ok_or(Error::Degenerate {
+                what: "L and V point in opposite directions, so they have no halfway vector",
+            })
+        },
+    )
+}
+
 fn contribution(
     material: &Material,
     light: &LightTerm,
@@ -430,6 +472,21 @@ fn contribution(
     let i_d = non_negative("I_d", light.diffuse)?;
     let i_s = non_negative("I_s", light.specular)?;
     let l = unit("L", light.to_light)?;
+    terms(material, [i_d, i_s], l, n, v, specular, halfway_vector)
+}
+
+/// The per-light terms from checked inputs: intensities [I_d, I_s], unit L, N, V, and how to
+/// find the halfway vector (Blinn).
+#[inline(always)]
+fn terms(
+    material: &Material,
+    [i_d, i_s]: [f64; 2],
+    l: DVec3,
+    n: DVec3,
+    v: DVec3,
+    specular: Specular,
+    halfway: impl FnOnce(DVec3, DVec3) -> Result<DVec3>,
+) -> Result<LightContribution> {
     let n_dot_l = n.dot(l);
     let lit = n_dot_l > 0.0;
     let (vector, cosine) = match (lit, specular) {
@@ -440,7 +497,7 @@ fn contribution(
             (r, r.dot(v))
         }
         (true, Specular::Blinn) => {
-            let h = halfway_vector(l, v)?;
+            let h = halfway(l, v)?;
             (h, n.dot(h))
         }
     };

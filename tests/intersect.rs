@@ -677,6 +677,56 @@ proptest! {
         prop_assert_eq!(robust_nearest(o, d, c, r, 0.0, t_max), reference);
     }
 
+    /// The sphere list (four at a time, rejections without branches) finds what testing each
+    /// sphere alone by `robust_nearest` finds, bit for bit: the nearest t and its sphere (the
+    /// first of equal ones), and every sphere met before t_max, in order — for 1 to 11
+    /// spheres (a padded last chunk), rays grazing one of them, from outside and inside.
+    #[test]
+    fn the_sphere_list_is_each_sphere_tested_alone(
+        spheres in proptest::collection::vec((-5.0f64..5.0, -5.0f64..5.0, -12.0f64..-2.0, 0.2f64..3.0), 1..12),
+        graze in 0usize..12, log_off in -15.0f64..-1.0, inward in any::<bool>(),
+        inside in any::<bool>(), t_max in prop_oneof![Just(f64::INFINITY), 0.5f64..30.0],
+    ) {
+        let list_of: Vec<Sphere> = spheres
+            .iter()
+            .map(|&(x, y, z, r)| Sphere::new(DVec3::new(x, y, z), r).unwrap())
+            .collect();
+        let mut list = SphereList::default();
+        for s in &list_of {
+            list.push(s);
+        }
+        prop_assert_eq!(list.len(), list_of.len());
+        // Aim at the rim of one sphere (or start inside it).
+        let aim = &list_of[graze % list_of.len()];
+        let o = if inside { aim.center() } else { DVec3::ZERO };
+        let side = (aim.center() - DVec3::ZERO).cross(DVec3::Y).normalize();
+        let off = 10f64.powf(log_off) * if inward { -1.0 } else { 1.0 };
+        let target = aim.center() + side * aim.radius() * (1.0 + off);
+        let ray = Ray::new(o, target - o).unwrap();
+        let (oa, da) = (ray.origin.to_array(), ray.direction.to_array());
+        let alone: Vec<Option<f64>> = list_of
+            .iter()
+            .map(|s| robust_nearest(oa, da, s.center().to_array(), s.radius(), 0.0, t_max))
+            .collect();
+        let mut expected: Option<(f64, usize)> = None;
+        for (i, t) in alone.iter().enumerate() {
+            if let Some(t) = *t
+                && expected.is_none_or(|(best, _)| t < best)
+            {
+                expected = Some((t, i));
+            }
+        }
+        prop_assert_eq!(list.nearest(&ray, t_max), expected);
+        let met: Vec<usize> = (0..alone.len()).filter(|&i| alone[i].is_some()).collect();
+        let mut found = Vec::new();
+        list.for_each_hit(&ray, t_max, |i| { found.push(i); true });
+        prop_assert_eq!(&found, &met);
+        // Stopping early stops at the first.
+        let mut first = Vec::new();
+        list.for_each_hit(&ray, t_max, |i| { first.push(i); false });
+        prop_assert_eq!(first, met.first().copied().into_iter().collect::<Vec<_>>());
+    }
+
     /// Away from the edges, the two triangle tests agree on t and on the barycentrics.
     #[test]
     fn triangle_tests_agree_inside(u in 0.01f64..0.98, v in 0.01f64..0.98, ox in -3.0f64..3.0, oy in -3.0f64..3.0) {

@@ -210,17 +210,38 @@ pub fn robust_nearest<T: Float>(
     t_min: T,
     t_max: T,
 ) -> Option<T> {
-    let f = sub(origin, center);
     let a = dot(direction, direction);
+    let margin_scale = T::from(1e-12).unwrap_or_else(T::epsilon) * a;
+    robust_nearest_of(
+        sub(origin, center),
+        direction,
+        a,
+        margin_scale,
+        radius * radius,
+        t_min,
+        t_max,
+    )
+}
+
+/// [`robust_nearest`] from the ray's own terms, a = d·d and 10⁻¹² a, computed once per ray
+/// by a caller that tests it against many spheres ([`SphereList`]), and f = O − C, r².
+#[inline(always)]
+fn robust_nearest_of<T: Float>(
+    f: [T; 3],
+    direction: [T; 3],
+    a: T,
+    margin_scale: T,
+    r2: T,
+    t_min: T,
+    t_max: T,
+) -> Option<T> {
     let b = -dot(f, direction);
     let ff = dot(f, f);
-    let r2 = radius * radius;
     let c = ff - r2;
     if c > T::zero() && b < T::zero() {
         return None; // outside, and the sphere is behind: c/q < 0 and q/a < 0
     }
-    let margin = T::from(1e-12).unwrap_or_else(T::epsilon) * a * (ff + r2);
-    if b * b - a * c < -margin {
+    if b * b - a * c < -(margin_scale * (ff + r2)) {
         return None; // a clear miss
     }
     // From here, robust_roots' arithmetic, in its order.
@@ -247,6 +268,159 @@ pub fn robust_nearest<T: Float>(
     };
     let t = roots.nearest_after(t_min)?;
     (t < t_max).then_some(t)
+}
+
+/// Spheres side by side — centres and r² in arrays of four — so that one ray is tested against
+/// all of them in a tight loop, with its own terms (d·d, the miss margin) computed once: the
+/// flat list's fast path in the tracer. The two exact rejections of [`robust_nearest`] are
+/// computed for four spheres at a time without branches (the compiler's vector code), and only
+/// the spheres they keep are solved, by [`robust_nearest`]'s arithmetic: the same t bit for bit.
+///
+/// ```
+/// use luz::intersect::{sphere::{Sphere, SphereList}, Ray};
+/// use glam::DVec3;
+/// let mut list = SphereList::default();
+/// list.push(&Sphere::new(DVec3::new(0.0, 0.0, -10.0), 1.0)?);
+/// list.push(&Sphere::new(DVec3::new(0.0, 0.0, -5.0), 1.0)?);
+/// let ray = Ray::new(DVec3::ZERO, -DVec3::Z)?;
+/// assert_eq!(list.nearest(&ray, f64::INFINITY), Some((4.0, 1)));
+/// assert_eq!(list.nearest(&ray, 4.0), None);
+/// let mut hits = Vec::new();
+/// list.for_each_hit(&ray, 20.0, |i| { hits.push(i); true });
+/// assert_eq!(hits, [0, 1]);
+/// # Ok::<(), luz::Error>(())
+/// ```
+#[derive(Debug, Clone, Default)]
+pub struct SphereList {
+    chunks: Vec<SphereChunk>,
+    len: usize,
+}
+
+/// Four spheres' centres (x, y, z) and r², the last chunk padded with copies of the last sphere.
+#[derive(Debug, Clone, Copy)]
+struct SphereChunk {
+    x: [f64; 4],
+    y: [f64; 4],
+    z: [f64; 4],
+    r2: [f64; 4],
+}
+
+impl SphereChunk {
+    /// Which of the four spheres the two exact rejections keep: bit j for sphere j.
+    #[inline(always)]
+    fn candidates(&self, o: [f64; 3], d: [f64; 3], a: f64, margin_scale: f64) -> u32 {
+        let mut keep = [false; 4];
+        for (j, k) in keep.iter_mut().enumerate() {
+            let f = [o[0] - self.x[j], o[1] - self.y[j], o[2] - self.z[j]];
+            let b = -dot(f, d);
+            let ff = dot(f, f);
+            let c = ff - self.r2[j];
+            let behind = c > 0.0 && b < 0.0;
+            let clear_miss = b * b - a * c < -(margin_scale * (ff + self.r2[j]));
+            *k = !(behind | clear_miss);
+        }
+        keep.iter()
+            .enumerate()
+            .fold(0, |bits, (j, &k)| bits | (u32::from(k) << j))
+    }
+
+    /// Sphere j's centre and r².
+    #[inline(always)]
+    fn sphere(&self, j: usize) -> ([f64; 3], f64) {
+        ([self.x[j], self.y[j], self.z[j]], self.r2[j])
+    }
+}
+
+impl SphereList {
+    /// Adds a sphere; its index is the number of spheres before it.
+    pub fn push(&mut self, sphere: &Sphere) {
+        let (c, r2) = (sphere.center, sphere.radius * sphere.radius);
+        let j = self.len % 4;
+        if j == 0 {
+            self.chunks.push(SphereChunk {
+                x: [c.x; 4],
+                y: [c.y; 4],
+                z: [c.z; 4],
+                r2: [r2; 4],
+            });
+        }
+        let last = self.chunks.last_mut().expect("a chunk was pushed");
+        for k in j..4 {
+            (last.x[k], last.y[k], last.z[k], last.r2[k]) = (c.x, c.y, c.z, r2);
+        }
+        self.len += 1;
+    }
+
+    /// The number of spheres.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Whether there are none.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Calls `each(i, c, r²)` for every sphere i that the rejections keep, in order, until it
+    /// returns false.
+    #[inline(always)]
+    fn for_each_candidate(
+        &self,
+        o: [f64; 3],
+        d: [f64; 3],
+        a: f64,
+        margin_scale: f64,
+        mut each: impl FnMut(usize, [f64; 3], f64) -> bool,
+    ) {
+        for (n, chunk) in self.chunks.iter().enumerate() {
+            let mut bits = chunk.candidates(o, d, a, margin_scale);
+            while bits != 0 {
+                let j = bits.trailing_zeros() as usize;
+                bits &= bits - 1;
+                let i = 4 * n + j;
+                if i >= self.len {
+                    return; // the padding
+                }
+                let (c, r2) = chunk.sphere(j);
+                if !each(i, c, r2) {
+                    return;
+                }
+            }
+        }
+    }
+
+    /// The nearest hit in (0, t_max) and the index of its sphere; the first of equal ones.
+    #[must_use]
+    #[inline]
+    pub fn nearest(&self, ray: &Ray, t_max: f64) -> Option<(f64, usize)> {
+        let (o, d) = (ray.origin.to_array(), ray.direction.to_array());
+        let a = dot(d, d);
+        let margin_scale = 1e-12 * a;
+        let mut best = None;
+        let mut limit = t_max;
+        self.for_each_candidate(o, d, a, margin_scale, |i, c, r2| {
+            if let Some(t) = robust_nearest_of(sub(o, c), d, a, margin_scale, r2, 0.0, limit) {
+                best = Some((t, i));
+                limit = t;
+            }
+            true
+        });
+        best
+    }
+
+    /// Calls `each` with the index of every sphere the ray meets in (0, t_max), in order,
+    /// until it returns false.
+    #[inline]
+    pub fn for_each_hit(&self, ray: &Ray, t_max: f64, mut each: impl FnMut(usize) -> bool) {
+        let (o, d) = (ray.origin.to_array(), ray.direction.to_array());
+        let a = dot(d, d);
+        let margin_scale = 1e-12 * a;
+        self.for_each_candidate(o, d, a, margin_scale, |i, c, r2| {
+            robust_nearest_of(sub(o, c), d, a, margin_scale, r2, 0.0, t_max).is_none() || each(i)
+        });
+    }
 }
 
 /// Which of the three sphere methods to use.

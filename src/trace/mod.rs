@@ -33,7 +33,7 @@ use crate::image::Image;
 use crate::intersect::surface::Surface;
 use crate::intersect::{Interval, Ray, spawn_ray};
 use crate::light::Incidence;
-use crate::local::{self, LightTerm};
+use crate::local;
 use crate::optics::{self, Refraction};
 use crate::rng::SplitMix64;
 use glam::DVec3;
@@ -217,6 +217,10 @@ impl Scene {
                 }
             }
             None => {
+                let t_max = best.map_or(f64::INFINITY, |b| b.0);
+                if let Some((t, i)) = index.spheres.nearest(ray, t_max) {
+                    best = Some((t, index.sphere_objects[i]));
+                }
                 for &k in &index.bounded {
                     let t_max = best.map_or(f64::INFINITY, |b| b.0);
                     if let Some(t) = self.hit_t(k, ray, t_max) {
@@ -234,22 +238,32 @@ impl Scene {
     /// (they let light through without bending it: a simplification of Whitted's model).
     fn transmission(&self, ray: &Ray, t_max: f64) -> f64 {
         let mut through = 1.0;
-        // Multiplies in object k's transparency if the ray meets it; false once it is opaque.
-        let mut pass = |k: usize| {
-            if self.hit_t(k, ray, t_max).is_some() {
-                through *= self.materials[self.objects[k].material].transparency;
-            }
+        // Multiplies in object k's transparency; false once the light is blocked.
+        let mut met = |k: usize| {
+            through *= self.materials[self.objects[k].material].transparency;
             through != 0.0
         };
         let index = &self.index;
-        if !index.unbounded.iter().all(|&k| pass(k)) {
+        let hits = |k: usize| self.hit_t(k, ray, t_max).is_some();
+        if !index.unbounded.iter().all(|&k| !hits(k) || met(k)) {
             return 0.0;
         }
         match &index.bvh {
-            Some(bvh) => bvh.for_each_along(ray, t_max, |i| pass(index.bounded[i])),
+            Some(bvh) => bvh.for_each_along(ray, t_max, |i| {
+                let k = index.bounded[i];
+                !hits(k) || met(k)
+            }),
             None => {
+                let mut blocked = false;
+                index.spheres.for_each_hit(ray, t_max, |i| {
+                    blocked = !met(index.sphere_objects[i]);
+                    !blocked
+                });
+                if blocked {
+                    return 0.0;
+                }
                 for &k in &index.bounded {
-                    if !pass(k) {
+                    if hits(k) && !met(k) {
                         break;
                     }
                 }
@@ -329,9 +343,7 @@ impl Scene {
                 );
                 return;
             }
-            let Ok(c) =
-                local::light_contribution(&m.local, &LightTerm::from_incidence(inc), n, v, m.model)
-            else {
+            let Ok(c) = local::incidence_contribution(&m.local, inc, n, v, m.model) else {
                 return;
             };
             let term = scale(

@@ -32,7 +32,7 @@ use crate::camera::Camera;
 use crate::error::{Error, Result};
 use crate::intersect::bvh::Bvh;
 use crate::intersect::quadric::Quadric;
-use crate::intersect::sphere::Sphere;
+use crate::intersect::sphere::{Sphere, SphereList};
 use crate::intersect::surface::Surface;
 use crate::light::{AreaLight, AreaShape, Attenuation, DistantLight, PointLight, SpotLight};
 use crate::local::{Material, Specular};
@@ -428,6 +428,11 @@ pub(crate) struct ObjectIndex {
     pub(crate) bounded: Vec<usize>,
     /// The hierarchy over `bounded`, or `None`: test them all.
     pub(crate) bvh: Option<Bvh>,
+    /// Without a BVH, the bounded spheres side by side (tested in one tight loop), and
+    /// `sphere_objects[i]` the object of sphere i; `bounded` then holds the other objects.
+    pub(crate) spheres: SphereList,
+    /// The object of each of `spheres`.
+    pub(crate) sphere_objects: Vec<usize>,
 }
 
 /// The number of bounded objects from which the BVH is used. Measured in instructions
@@ -453,10 +458,24 @@ impl ObjectIndex {
             }
         }
         let bvh = (bounded.len() >= bvh_from).then(|| Bvh::build(&boxes));
+        let mut spheres = SphereList::default();
+        let mut sphere_objects = Vec::new();
+        if bvh.is_none() {
+            bounded.retain(|&k| match &objects[k].surface {
+                Surface::Sphere(s) => {
+                    spheres.push(s);
+                    sphere_objects.push(k);
+                    false
+                }
+                _ => true,
+            });
+        }
         Self {
             unbounded,
             bounded,
             bvh,
+            spheres,
+            sphere_objects,
         }
     }
 }
