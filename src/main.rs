@@ -234,9 +234,10 @@ fn lang(choice: Option<LangChoice>) -> luz::report::Lang {
 
 #[derive(clap::ValueEnum, Clone, Copy, Debug)]
 enum FfMethod {
-    /// The exact method where nothing occludes (a convex room), the hemicube otherwise.
+    /// The exact method where nothing occludes (a convex room) or the room has at most 1000
+    /// patches, the hemicube otherwise.
     Auto,
-    /// The contour integral (exact; ignores occlusion).
+    /// The contour integral (exact; occluders' shadows clipped from each receiver point).
     Exact,
     /// The hemicube (with occlusion).
     Hemicube,

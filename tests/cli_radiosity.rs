@@ -186,31 +186,70 @@ fn study_radiosity_runs_small() {
     assert_eq!(v[1]["patches"].as_u64(), Some(24));
 }
 
-/// The exact method ignores occlusion: in the Cornell box it is refused, saying why and what to
-/// use instead, in both languages, with exit 2 and nothing on stdout.
+/// The exact method handles occlusion: on the Cornell box `--form-factors exact` solves (it
+/// used to be refused), and the default (`auto`) chooses it at the file's 304 patches and says
+/// so. Per patch and channel the two methods agree: the hemicube 256 differs by a median of
+/// 0.2 % and a 90th percentile of 2.6 % (bounds 1 % and 5 %; patches brighter than 1 % of the
+/// light) — it measures from each patch's centre only, the exact method over its area.
 #[test]
-fn the_exact_method_in_an_occluded_room_says_why_and_what_to_use() {
-    for (lang, why, instead) in [
-        ("en", "ignores occlusion", "use the hemicube method"),
-        ("pt", "ignora a oclusão", "use o método do hemicubo"),
-    ] {
+fn the_exact_method_solves_an_occluded_room() {
+    let run = |args: &[&str]| -> serde_json::Value {
+        let mut all = vec!["radiosity", "--format", "json"];
+        all.extend_from_slice(args);
         let out = luz()
-            .args([
-                "radiosity",
-                &room("cornell-box.json"),
-                "--form-factors",
-                "exact",
-                "--lang",
-                lang,
-            ])
+            .args(&all)
             .assert()
-            .code(2)
+            .success()
             .get_output()
+            .stdout
             .clone();
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert!(err.contains(why) && err.contains(instead), "{err}");
-        assert!(out.stdout.is_empty());
-    }
+        serde_json::from_slice(&out).unwrap()
+    };
+    let cornell = room("cornell-box.json");
+    let exact = run(&[&cornell, "--form-factors", "exact"]);
+    let auto = run(&[&cornell]);
+    assert_eq!(
+        exact["patches"], auto["patches"],
+        "auto chose the exact method"
+    );
+    assert_eq!(auto["form_factors"]["method"], "exact");
+    let hemi = run(&[
+        &cornell,
+        "--form-factors",
+        "hemicube",
+        "--resolution",
+        "256",
+    ]);
+    let values = |v: &serde_json::Value| -> Vec<f64> {
+        v["patches"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .flat_map(|p| {
+                p["radiosity"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|x| x.as_f64().unwrap())
+                    .collect::<Vec<_>>()
+            })
+            .collect()
+    };
+    let (e, h) = (values(&exact), values(&hemi));
+    assert_eq!(e.len(), 3 * 304);
+    let top = e.iter().cloned().fold(0.0, f64::max);
+    let mut rel: Vec<f64> = e
+        .iter()
+        .zip(&h)
+        .filter(|&(_, &b)| b > 0.01 * top)
+        .map(|(a, b)| (a - b).abs() / b)
+        .collect();
+    rel.sort_by(f64::total_cmp);
+    let (median, p90) = (rel[rel.len() / 2], rel[rel.len() * 9 / 10]);
+    assert!(
+        median < 0.01 && p90 < 0.05,
+        "median {median}, 90th percentile {p90}"
+    );
 }
 
 /// The render takes its size from --width/--height and is anti-aliased (--samples S, S × S

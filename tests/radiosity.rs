@@ -604,11 +604,13 @@ fn parallel_rectangles_small_against_their_distance() {
 
 /// The Cornell box against an independent path tracer: Mitsuba 3's per-patch radiosities
 /// (`exercises/rooms/cornell-reference.json`, made by `cornell_reference.py` beside it; noise
-/// 0.01–0.1 % per quad), averaged over each quad by area, at luz's defaults (hemicube 64,
-/// subdivision 4). The room's surfaces agree within 4.5 % (the floor within 4 %: before the
-/// orientation rule it was 6–9 % too bright, lit under the blocks); the blocks' sides, cut into
+/// 0.01–0.1 % per quad), averaged over each quad by area, at luz's defaults (subdivision 4,
+/// the exact method with the blocks' shadows clipped: `Room::accurate_method`). The floor
+/// agrees within 1.5 % (−1.0 %; the hemicube 64 was −3.9 %, and 6–9 % too bright before the
+/// orientation rule), the room's other surfaces within 4 % (the ceiling's strips around the
+/// light, −3.8 %: 4 × 4 patches each; 1.2 % at subdivision 12); the blocks' sides, cut into
 /// 4 × 4 patches each, are off by up to 21 % and are not checked here (see the book's radiosity
-/// chapter for the finer settings, where they come within 3.7 %).
+/// chapter for the finer settings).
 #[test]
 fn cornell_box_against_the_path_traced_reference() {
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/exercises/rooms");
@@ -621,9 +623,9 @@ fn cornell_box_against_the_path_traced_reference() {
             .unwrap();
     assert_eq!(reference["subdivision"], spec.subdivision);
     let room = spec.build().unwrap();
-    let f = room
-        .form_factors(FormFactorMethod::Hemicube { resolution: 64 })
-        .unwrap();
+    let method = room.accurate_method(4, 64).unwrap();
+    assert_eq!(method, FormFactorMethod::Exact { order: 4 });
+    let f = room.form_factors(method).unwrap();
     let s = room
         .solve(&f, Solver::GaussSeidel, &SolveOptions::default())
         .unwrap();
@@ -646,9 +648,9 @@ fn cornell_box_against_the_path_traced_reference() {
             assert!(noise < 2e-3 * r, "{name}: reference noise {noise} on {r}");
             let rel = b[c] / area / r - 1.0;
             let bound = match name {
-                n if n.contains("block") => continue,
-                n if n.starts_with("floor") => 0.04,
-                _ => 0.045,
+                n if n.contains("block side") => continue,
+                n if n.starts_with("floor") => 0.015,
+                _ => 0.04,
             };
             assert!(
                 rel.abs() < bound,
@@ -773,4 +775,110 @@ fn the_books_radiosity_images_are_what_the_code_renders() {
             "{image}.png differs from what the code renders; regenerate it"
         );
     }
+}
+
+/// The exact method with occluders, against a closed form: from the centre of a tiny patch
+/// (Gauss order 1: its centre only), a card halfway up hides exactly the half x > 0 of a 2 × 2
+/// square 1 above. What is left is two 1 × 1 rectangles with a corner over the point, each
+/// F = (1/2π)(A/√(1+A²) atan(B/√(1+A²)) + B/√(1+B²) atan(A/√(1+B²))) with A = B = 1
+/// (differential area to a parallel rectangle, Howell's catalogue C-11).
+#[test]
+fn a_card_hides_half_the_emitter_exactly() {
+    use luz::radiosity::visibility::{Occluders, visible_patch_to_patch};
+    let e = 1e-4;
+    let receiver = [
+        DVec3::new(-e, -e, 0.0),
+        DVec3::new(e, -e, 0.0),
+        DVec3::new(e, e, 0.0),
+        DVec3::new(-e, e, 0.0),
+    ];
+    let emitter = [
+        DVec3::new(-1.0, -1.0, 1.0),
+        DVec3::new(-1.0, 1.0, 1.0),
+        DVec3::new(1.0, 1.0, 1.0),
+        DVec3::new(1.0, -1.0, 1.0),
+    ];
+    let card = [
+        DVec3::new(0.0, -2.0, 0.5),
+        DVec3::new(0.0, 2.0, 0.5),
+        DVec3::new(2.0, 2.0, 0.5),
+        DVec3::new(2.0, -2.0, 0.5),
+    ];
+    let corner = |a: f64, b: f64| {
+        let (sa, sb) = ((1.0 + a * a).sqrt(), (1.0 + b * b).sqrt());
+        (a / sa * (b / sa).atan() + b / sb * (a / sb).atan()) / (2.0 * std::f64::consts::PI)
+    };
+    let occ = Occluders::new(&[receiver, emitter, card]).unwrap();
+    assert_eq!(occ.quads(), vec![2]);
+    let hidden = visible_patch_to_patch((&receiver, 0), (&emitter, 1), 1, &occ).unwrap();
+    let open = visible_patch_to_patch(
+        (&receiver, 0),
+        (&emitter, 1),
+        1,
+        &Occluders::new(&[receiver, emitter]).unwrap(),
+    )
+    .unwrap();
+    assert!((open - 4.0 * corner(1.0, 1.0)).abs() < 1e-7, "{open}");
+    assert!((hidden - 2.0 * corner(1.0, 1.0)).abs() < 1e-7, "{hidden}");
+    // Moved off the axis by 0.1, the card's shadow edge moves to x = 0.2 at the emitter.
+    let shifted = card.map(|c| c + DVec3::new(0.1, 0.0, 0.0));
+    let occ = Occluders::new(&[receiver, emitter, shifted]).unwrap();
+    let f = visible_patch_to_patch((&receiver, 0), (&emitter, 1), 1, &occ).unwrap();
+    let expected = 2.0 * corner(1.0, 1.0) + 2.0 * corner(0.2, 1.0);
+    assert!((f - expected).abs() < 1e-7, "{f} against {expected}");
+}
+
+/// A closed room with an occluder in it creates no energy: the unit cube with a box floating
+/// inside (its faces wound outwards). Every patch's hemisphere is tiled by the walls and the
+/// box's faces that it sees, with the box's shadows clipped away, so every row of the exact F
+/// sums to 1 within 10⁻⁹ — where the same room without clipping (the box's faces counted as if
+/// nothing hid what lies behind them) gives rows far above 1.
+#[test]
+fn a_closed_room_with_an_occluder_keeps_its_energy() {
+    let cube = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/exercises/rooms/unit-cube.json"
+    ))
+    .unwrap();
+    let mut v: serde_json::Value = serde_json::from_str(&cube).unwrap();
+    // A box [0.3, 0.6] × [0.2, 0.5] × [0.35, 0.65], faces wound outwards.
+    let (x0, x1, y0, y1, z0, z1) = (0.3, 0.6, 0.2, 0.5, 0.35, 0.65);
+    let faces = [
+        [[x0, y0, z0], [x1, y0, z0], [x1, y0, z1], [x0, y0, z1]], // bottom, −y
+        [[x0, y1, z0], [x0, y1, z1], [x1, y1, z1], [x1, y1, z0]], // top, +y
+        [[x0, y0, z0], [x0, y0, z1], [x0, y1, z1], [x0, y1, z0]], // −x
+        [[x1, y0, z0], [x1, y1, z0], [x1, y1, z1], [x1, y0, z1]], // +x
+        [[x0, y0, z0], [x0, y1, z0], [x1, y1, z0], [x1, y0, z0]], // −z
+        [[x0, y0, z1], [x1, y0, z1], [x1, y1, z1], [x0, y1, z1]], // +z
+    ];
+    for f in faces {
+        v["quads"].as_array_mut().unwrap().push(serde_json::json!({
+            "corners": f, "reflectance": 0.5, "subdivision": 2
+        }));
+    }
+    let spec = RoomSpec::from_json(&v.to_string()).unwrap();
+    let room = spec.build().unwrap();
+    assert!(!room.nothing_occludes());
+    let f = room
+        .form_factors(FormFactorMethod::Exact { order: 3 })
+        .unwrap();
+    for i in 0..f.len() {
+        assert!(
+            (f.row_sum(i) - 1.0).abs() < 1e-9,
+            "patch {i}: {}",
+            f.row_sum(i)
+        );
+    }
+    // Without clipping the walls would also see the room behind the box: rows above 1.
+    let unclipped: f64 = (0..f.len())
+        .map(|i| {
+            let pi = &room.patches[i];
+            room.patches
+                .iter()
+                .filter(|pj| pj.quad != pi.quad && pj.normal.dot(pi.center - pj.center) > 0.0)
+                .map(|pj| patch_to_patch(&pi.corners, &pj.corners, 3).unwrap())
+                .sum::<f64>()
+        })
+        .fold(0.0, f64::max);
+    assert!(unclipped > 1.05, "{unclipped}");
 }

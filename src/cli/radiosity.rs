@@ -12,7 +12,7 @@ use std::time::Instant;
 /// How the form factors are chosen: by luz for the room ([`Room::accurate_method`]), or as given.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum MethodChoice {
-    /// The exact method where nothing occludes, the hemicube otherwise.
+    /// The exact method where nothing occludes or the room is small, the hemicube otherwise.
     Auto { order: usize, resolution: usize },
     /// The method the user named.
     Given(FormFactorMethod),
@@ -65,6 +65,8 @@ struct Out<'a> {
     form_factors: FormFactorMethod,
     /// Whether luz chose the method for the room (`--form-factors auto`).
     form_factors_chosen: bool,
+    /// Whether some patch can hide part of another (the exact method then clips shadows).
+    occluders: bool,
     solver: Solver,
     channels: Vec<ChannelOut<'a>>,
     seconds_form_factors: f64,
@@ -222,6 +224,7 @@ pub fn run(a: &Args) -> Result<String, Failure> {
             .collect(),
         form_factors: method,
         form_factors_chosen: chosen,
+        occluders: !room.nothing_occludes(),
         solver: a.solver,
         channels,
         seconds_form_factors: t_ff,
@@ -258,34 +261,54 @@ fn text(o: &Out, l: Lang) -> String {
         o.patches.len(),
         pick("patches", "retalhos")
     );
-    let method = match o.form_factors {
-        FormFactorMethod::Exact { order } => match l {
-            Lang::En => format!("exact (contour integral, Gauss order {order}; ignores occlusion)"),
-            Lang::Pt => {
-                format!("exato (integral de contorno, ordem de Gauss {order}; ignora a oclusão)")
-            }
+    let method = match (o.form_factors, o.occluders) {
+        (FormFactorMethod::Exact { order }, false) => match l {
+            Lang::En => format!("exact (contour integral, Gauss order {order})"),
+            Lang::Pt => format!("exato (integral de contorno, ordem de Gauss {order})"),
         },
-        FormFactorMethod::Hemicube { resolution } => {
+        (FormFactorMethod::Exact { order }, true) => match l {
+            Lang::En => format!(
+                "exact (contour integral, Gauss order {order}; the occluders' shadows clipped)"
+            ),
+            Lang::Pt => format!(
+                "exato (integral de contorno, ordem de Gauss {order}; as sombras dos oclusores \
+                 recortadas)"
+            ),
+        },
+        (FormFactorMethod::Hemicube { resolution }, _) => {
             format!(
                 "{} {resolution}",
                 pick("hemicube, resolution", "hemicubo, resolução")
             )
         }
     };
-    let method = match (o.form_factors_chosen, o.form_factors) {
-        (true, FormFactorMethod::Exact { .. }) => format!(
+    let up_to = luz::radiosity::EXACT_UP_TO;
+    let method = match (o.form_factors_chosen, o.form_factors, o.occluders) {
+        (true, FormFactorMethod::Exact { .. }, false) => format!(
             "{method}, {}",
             pick(
                 "chosen: nothing in the room occludes",
                 "escolhido: nada na sala faz oclusão"
             )
         ),
-        (true, FormFactorMethod::Hemicube { .. }) => format!(
+        (true, FormFactorMethod::Exact { .. }, true) => format!(
             "{method}, {}",
-            pick(
-                "chosen: patches in the room occlude one another",
-                "escolhido: há retalhos que se ocultam uns aos outros"
-            )
+            match l {
+                Lang::En => format!("chosen: at most {up_to} patches"),
+                Lang::Pt => format!("escolhido: no máximo {up_to} retalhos"),
+            }
+        ),
+        (true, FormFactorMethod::Hemicube { .. }, _) => format!(
+            "{method}, {}",
+            match l {
+                Lang::En => format!(
+                    "chosen: patches in the room occlude one another, and there are more than \
+                     {up_to}"
+                ),
+                Lang::Pt => format!(
+                    "escolhido: há retalhos que se ocultam uns aos outros, e são mais de {up_to}"
+                ),
+            }
         ),
         _ => method,
     };

@@ -105,7 +105,7 @@ pub fn perpendicular_rectangles(h: f64, w: f64, l: f64) -> Result<f64> {
 
 /// Clips a polygon to the half-space n·(x − p) ≥ 0 (Sutherland–Hodgman): the part of it above
 /// the tangent plane of a differential area at p.
-fn clip_above(polygon: &[DVec3], p: DVec3, n: DVec3) -> Vec<DVec3> {
+pub(crate) fn clip_above(polygon: &[DVec3], p: DVec3, n: DVec3) -> Vec<DVec3> {
     let mut out = Vec::with_capacity(polygon.len() + 2);
     let k = polygon.len();
     for i in 0..k {

@@ -5,6 +5,7 @@
 //! - [`hemicube`]: the hemicube's cell deltas and its form factors with occlusion; the hemisphere.
 //! - [`form_factor_matrix`]: the n × n matrix.
 //! - [`solve`]: Jacobi, Gauss–Seidel and progressive refinement.
+//! - [`visibility`]: the quads that can hide patches, and exact form factors with occlusion.
 //! - This module: a [`RoomSpec`] (what a room file says) built into a [`Room`] of patches.
 //!
 //! A room file (JSON, validated on load; every problem is reported with the quad it is in):
@@ -26,6 +27,7 @@ pub mod form_factor;
 pub mod form_factor_matrix;
 pub mod hemicube;
 pub mod solve;
+pub mod visibility;
 
 use crate::camera::Camera;
 use crate::error::{Error, Result};
@@ -145,12 +147,18 @@ pub struct Room {
     pub camera: Option<Camera>,
 }
 
+/// The most patches for which [`Room::accurate_method`] chooses the exact method in a room with
+/// occluders. Its cost grows like n² and with the occluders in the way: on the Cornell box (2
+/// cores) 0.3 s at 304 patches, 3 s at 1,216, 19 s at 2,736, against 0.06, 0.3 and 1.8 s for the
+/// hemicube 64–128.
+pub const EXACT_UP_TO: usize = 1000;
+
 /// How to compute the form factors of a room.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "method", rename_all = "snake_case")]
 pub enum FormFactorMethod {
-    /// The contour integral over the receiver, Gauss–Legendre of this order over the emitter.
-    /// Exact where no patch occludes another (a convex room); it ignores occlusion.
+    /// The contour integral over the emitter, Gauss–Legendre of this order over the receiver;
+    /// with occluders, over the part of the emitter each receiver point sees ([`visibility`]).
     Exact {
         /// Gauss–Legendre points per side, 1 to 8.
         order: usize,
@@ -398,6 +406,29 @@ impl Room {
         self.patches.iter().map(|p| p.corners.to_vec()).collect()
     }
 
+    /// Each quad's corners, as the room file gives them (the outer corners of its patches).
+    fn quad_corners(&self) -> Vec<[DVec3; 4]> {
+        let mut quads = Vec::new();
+        let mut start = 0;
+        while start < self.patches.len() {
+            let qi = self.patches[start].quad;
+            let count = self.patches[start..]
+                .iter()
+                .take_while(|p| p.quad == qi)
+                .count();
+            let s = count.isqrt(); // an s × s grid, row by row
+            let at = |i: usize, j: usize| &self.patches[start + j * s + i].corners;
+            quads.push([
+                at(0, 0)[0],
+                at(s - 1, 0)[1],
+                at(s - 1, s - 1)[2],
+                at(0, s - 1)[3],
+            ]);
+            start += count;
+        }
+        quads
+    }
+
     /// Whether no patch can hide part of another from it: every quad lies on or in front of the
     /// plane of every other (to 10⁻⁹ of the room's size), as in a convex room seen from inside.
     /// A segment between two points of such a room's surfaces crosses no other quad, so the
@@ -435,11 +466,14 @@ impl Room {
     }
 
     /// The accurate form-factor method for this room, luz's default: the contour integral of
-    /// the given Gauss order where [`Room::nothing_occludes`] (exact there, where the hemicube
-    /// at patch centres is off by up to 0.9 % on the unit cube at any resolution), the
-    /// hemicube of the given resolution otherwise (it handles occlusion). Both settings are
-    /// checked, whichever is chosen. Errors: an order outside 1–8, a resolution that is odd or
-    /// outside 2–4096.
+    /// the given Gauss order — exact where nothing occludes ([`Room::nothing_occludes`]), and
+    /// with the occluders' shadows clipped away ([`visibility`]) in a room of up to
+    /// [`EXACT_UP_TO`] patches otherwise — and the hemicube of the given resolution for a larger
+    /// room with occluders, where the clipping would cost seconds to minutes. On the Cornell box
+    /// at its file's subdivision (304 patches) the exact method puts the floor within 1.1 % of
+    /// a path tracer where the hemicube 64 is 3.9 % off, in 0.3 s. Both settings are checked,
+    /// whichever is chosen. Errors: an order outside 1–8, a resolution that is odd or outside
+    /// 2–4096.
     ///
     /// ```
     /// use luz::radiosity::{FormFactorMethod, RoomSpec};
@@ -447,16 +481,23 @@ impl Room {
     /// let room = RoomSpec::from_json(&cube)?.build()?;
     /// assert_eq!(room.accurate_method(4, 64)?, FormFactorMethod::Exact { order: 4 });
     /// assert!(room.accurate_method(4, 33).is_err()); // checked, though not used here
+    /// let cornell = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/exercises/rooms/cornell-box.json"))?;
+    /// let mut spec = RoomSpec::from_json(&cornell)?;
+    /// assert_eq!(spec.build()?.accurate_method(4, 64)?, FormFactorMethod::Exact { order: 4 });
+    /// spec.subdivision = 8; // 1216 patches
+    /// assert_eq!(spec.build()?.accurate_method(4, 64)?, FormFactorMethod::Hemicube { resolution: 64 });
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     pub fn accurate_method(&self, order: usize, resolution: usize) -> Result<FormFactorMethod> {
         check_order(order)?;
         hemicube::check_resolution(resolution)?;
-        Ok(if self.nothing_occludes() {
-            FormFactorMethod::Exact { order }
-        } else {
-            FormFactorMethod::Hemicube { resolution }
-        })
+        Ok(
+            if self.patches.len() <= EXACT_UP_TO || self.nothing_occludes() {
+                FormFactorMethod::Exact { order }
+            } else {
+                FormFactorMethod::Hemicube { resolution }
+            },
+        )
     }
 
     /// The form-factor matrix, computed in parallel over the rows (rayon).
@@ -478,14 +519,22 @@ impl Room {
         match method {
             FormFactorMethod::Exact { order } => {
                 check_order(order)?;
+                let occluders = visibility::Occluders::new(&self.quad_corners())?;
                 f.rows_mut().enumerate().try_for_each(|(i, row)| {
                     let pi = &self.patches[i];
                     for (j, pj) in self.patches.iter().enumerate() {
                         row[j] = if i == j || pi.quad == pj.quad {
                             // A planar patch sees neither itself nor its coplanar siblings.
                             0.0
-                        } else {
+                        } else if occluders.is_empty() {
                             form_factor::patch_to_patch(&pi.corners, &pj.corners, order)?
+                        } else {
+                            visibility::visible_patch_to_patch(
+                                (&pi.corners, pi.quad),
+                                (&pj.corners, pj.quad),
+                                order,
+                                &occluders,
+                            )?
                         };
                     }
                     Ok::<(), Error>(())
@@ -500,34 +549,6 @@ impl Room {
                     Ok::<(), Error>(())
                 })?;
             }
-        }
-        if let FormFactorMethod::Exact { .. } = method
-            && let Some(i) = (0..n).find(|&i| f.row_sum(i) > 1.0 + solve::ROW_SUM_SLACK)
-        {
-            // The contour integral counts every patch as fully visible: with occluders (the
-            // Cornell box's blocks) a row counts some of the hemisphere twice.
-            let sum = f.row_sum(i);
-            return Err(Error::Invalid {
-                location: self.describe(Texts::by(|l| match l {
-                    Lang::En => format!("patch {i}"),
-                    Lang::Pt => format!("retalho {i}"),
-                })),
-                problem: Texts::by(|l| {
-                    let sum = l.num(sum);
-                    match l {
-                        Lang::En => format!(
-                            "its exact form factors sum to {sum} > 1: the exact method ignores \
-                             occlusion, and in this room patches hide one another from it; use \
-                             the hemicube method, which accounts for occlusion"
-                        ),
-                        Lang::Pt => format!(
-                            "seus fatores de forma exatos somam {sum} > 1: o método exato ignora \
-                             a oclusão, e nesta sala há retalhos que se escondem uns dos outros; \
-                             use o método do hemicubo, que leva a oclusão em conta"
-                        ),
-                    }
-                }),
-            });
         }
         Ok(f)
     }
