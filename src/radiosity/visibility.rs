@@ -142,10 +142,11 @@ impl Occluders {
         }
     }
 
-    /// Whether occluder k can hide part of patch `to` (unit normal nj) from the point p (normal n): false when
-    /// all its corners lie below p's plane, or beyond the emitter's plane, or outside one of the
-    /// planes through p and the emitter's edges — then it lies outside the pyramid from p to
-    /// the emitter, where every segment from p to the emitter runs.
+    /// Whether occluder k can hide part of patch `to` (unit normal nj) from the point p (unit
+    /// normal n): false when all its corners lie below p's plane, or beyond the emitter's
+    /// plane, or outside one of the planes through p and the emitter's edges — then it lies
+    /// outside the pyramid from p to the emitter, where every segment from p to the emitter
+    /// runs.
     fn may_hide(&self, k: usize, p: DVec3, n: DVec3, (to, nj): (&[DVec3; 4], DVec3)) -> bool {
         let o = &self.occluders[k];
         let tol = self.tolerance;
