@@ -10,6 +10,19 @@ use luz::solver::{answer_key, calc::calc, solve};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+/// Compiles `dir/name.tex` with pdflatex, stopping at the first error.
+fn pdflatex(dir: &Path, name: &str) -> String {
+    run(
+        dir,
+        "pdflatex",
+        &[
+            "-interaction=nonstopmode",
+            "-halt-on-error",
+            &format!("{name}.tex"),
+        ],
+    )
+}
+
 fn run(dir: &Path, program: &str, args: &[&str]) -> String {
     let out = Command::new(program)
         .args(args)
@@ -59,15 +72,7 @@ fn latex_key_compiles_with_vector_fonts_in_both_languages() {
         let tex = render(&everything(lang), Format::Latex, lang, false).unwrap();
         let name = format!("key-{lang:?}");
         std::fs::write(dir.join(format!("{name}.tex")), tex).unwrap();
-        run(
-            &dir,
-            "pdflatex",
-            &[
-                "-interaction=nonstopmode",
-                "-halt-on-error",
-                &format!("{name}.tex"),
-            ],
-        );
+        pdflatex(&dir, &name);
         let fonts = run(&dir, "pdffonts", &[&format!("{name}.pdf")]);
         assert!(
             !fonts.contains("Type 3"),
@@ -111,15 +116,7 @@ fn quiz_sheets_compile_and_the_exam_matches_its_key() {
                 sheet::latex(&q, which, lang),
             )
             .unwrap();
-            run(
-                &dir,
-                "pdflatex",
-                &[
-                    "-interaction=nonstopmode",
-                    "-halt-on-error",
-                    &format!("{name}.tex"),
-                ],
-            );
+            pdflatex(&dir, &name);
             let log = std::fs::read_to_string(dir.join(format!("{name}.log"))).unwrap();
             assert!(
                 !log.contains("Missing character"),

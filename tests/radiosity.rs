@@ -781,7 +781,8 @@ fn the_books_radiosity_images_are_what_the_code_renders() {
 /// (Gauss order 1: its centre only), a card halfway up hides exactly the half x > 0 of a 2 × 2
 /// square 1 above. What is left is two 1 × 1 rectangles with a corner over the point, each
 /// F = (1/2π)(A/√(1+A²) atan(B/√(1+A²)) + B/√(1+B²) atan(A/√(1+B²))) with A = B = 1
-/// (differential area to a parallel rectangle, Howell's catalogue C-11).
+/// (differential area to a parallel rectangle, Howell's catalogue C-11). The one Gauss point is
+/// the patch's centre, so the values agree to rounding (10⁻¹²).
 #[test]
 fn a_card_hides_half_the_emitter_exactly() {
     use luz::radiosity::visibility::{Occluders, visible_patch_to_patch};
@@ -818,14 +819,14 @@ fn a_card_hides_half_the_emitter_exactly() {
         &Occluders::new(&[receiver, emitter]).unwrap(),
     )
     .unwrap();
-    assert!((open - 4.0 * corner(1.0, 1.0)).abs() < 1e-7, "{open}");
-    assert!((hidden - 2.0 * corner(1.0, 1.0)).abs() < 1e-7, "{hidden}");
+    assert!((open - 4.0 * corner(1.0, 1.0)).abs() < 1e-12, "{open}");
+    assert!((hidden - 2.0 * corner(1.0, 1.0)).abs() < 1e-12, "{hidden}");
     // Moved off the axis by 0.1, the card's shadow edge moves to x = 0.2 at the emitter.
     let shifted = card.map(|c| c + DVec3::new(0.1, 0.0, 0.0));
     let occ = Occluders::new(&[receiver, emitter, shifted]).unwrap();
     let f = visible_patch_to_patch((&receiver, 0), (&emitter, 1), 1, &occ).unwrap();
     let expected = 2.0 * corner(1.0, 1.0) + 2.0 * corner(0.2, 1.0);
-    assert!((f - expected).abs() < 1e-7, "{f} against {expected}");
+    assert!((f - expected).abs() < 1e-12, "{f} against {expected}");
 }
 
 /// A closed room with an occluder in it creates no energy: the unit cube with a box floating

@@ -62,20 +62,7 @@ fn questions(v: &Variant, lang: Lang) -> String {
     let parts = graded(&v.solution, &v.mistakes);
     let statement = statement_html(v, lang);
     let feedback = gift_escape(&solution_html(&v.solution, lang));
-    let name = |part: Option<(usize, usize)>| {
-        let p = part.map_or(String::new(), |(i, n)| {
-            format!("; {} {i}/{n}", lang.pick("part", "parte"))
-        });
-        gift_escape(&format!(
-            "{} — {} ({} {}, {} {}{p})",
-            v.exercise.id,
-            v.exercise.title.get(lang),
-            lang.pick("seed", "semente"),
-            v.seed,
-            lang.pick("variant", "variante"),
-            v.number
-        ))
-    };
+    let name = |part| gift_escape(&super::moodle::question_name(v, lang, part));
     if parts.is_empty() {
         return format!(
             "::{}::[html]{}{{\n####{feedback}\n}}\n\n",

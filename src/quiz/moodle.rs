@@ -166,9 +166,14 @@ fn mistake_feedback(description: &str, lang: Lang) -> String {
     format!("{} {description}.", lang.pick("Mistake:", "Erro:"))
 }
 
-fn question_name(v: &Variant, lang: Lang) -> String {
+/// A question's name: the exercise, its title, the seed and the variant, and which part `i/n`
+/// of the answer it asks for where a format splits an answer (GIFT).
+pub(super) fn question_name(v: &Variant, lang: Lang, part: Option<(usize, usize)>) -> String {
+    let p = part.map_or(String::new(), |(i, n)| {
+        format!("; {} {i}/{n}", lang.pick("part", "parte"))
+    });
     format!(
-        "{} — {} ({} {}, {} {})",
+        "{} — {} ({} {}, {} {}{p})",
         v.exercise.id,
         v.exercise.title.get(lang),
         lang.pick("seed", "semente"),
@@ -181,7 +186,7 @@ fn question_name(v: &Variant, lang: Lang) -> String {
 fn numerical(v: &Variant, g: &Graded, lang: Lang) -> String {
     let mut q = format!(
         "  <question type=\"numerical\">\n    <name><text>{}</text></name>\n    <questiontext format=\"html\"><text>{}</text></questiontext>\n    <generalfeedback format=\"html\"><text>{}</text></generalfeedback>\n    <defaultgrade>1</defaultgrade>\n    <penalty>0.3333333</penalty>\n    <hidden>0</hidden>\n",
-        xml_escape(&question_name(v, lang)),
+        xml_escape(&question_name(v, lang, None)),
         cdata(&format!(
             "{}<p>{}{}:</p>",
             statement_html(v, lang),
@@ -242,7 +247,7 @@ fn cloze(v: &Variant, parts: &[Graded], lang: Lang) -> String {
     text += "</ul>";
     format!(
         "  <question type=\"cloze\">\n    <name><text>{}</text></name>\n    <questiontext format=\"html\"><text>{}</text></questiontext>\n    <generalfeedback format=\"html\"><text>{}</text></generalfeedback>\n    <penalty>0.3333333</penalty>\n    <hidden>0</hidden>\n  </question>\n",
-        xml_escape(&question_name(v, lang)),
+        xml_escape(&question_name(v, lang, None)),
         cdata(&text),
         cdata(&solution_html(&v.solution, lang)),
     )
@@ -253,7 +258,7 @@ fn cloze(v: &Variant, parts: &[Graded], lang: Lang) -> String {
 fn essay(v: &Variant, lang: Lang) -> String {
     format!(
         "  <question type=\"essay\">\n    <name><text>{}</text></name>\n    <questiontext format=\"html\"><text>{}</text></questiontext>\n    <generalfeedback format=\"html\"><text>{}</text></generalfeedback>\n    <defaultgrade>1</defaultgrade>\n    <penalty>0</penalty>\n    <hidden>0</hidden>\n    <responseformat>editor</responseformat>\n    <responsefieldlines>10</responsefieldlines>\n    <graderinfo format=\"html\"><text>{}</text></graderinfo>\n  </question>\n",
-        xml_escape(&question_name(v, lang)),
+        xml_escape(&question_name(v, lang, None)),
         cdata(&statement_html(v, lang)),
         cdata(&solution_html(&v.solution, lang)),
         cdata(&solution_html(&v.solution, lang)),

@@ -432,7 +432,8 @@ impl Room {
     /// Whether no patch can hide part of another from it: every quad lies on or in front of the
     /// plane of every other (to 10⁻⁹ of the room's size), as in a convex room seen from inside.
     /// A segment between two points of such a room's surfaces crosses no other quad, so the
-    /// contour integral ([`FormFactorMethod::Exact`]), which ignores occlusion, is exact there.
+    /// exact method ([`FormFactorMethod::Exact`]) has no shadows to clip there: the room has no
+    /// [`visibility::Occluders`].
     ///
     /// ```
     /// use luz::radiosity::RoomSpec;
@@ -444,25 +445,8 @@ impl Room {
     /// ```
     #[must_use]
     pub fn nothing_occludes(&self) -> bool {
-        let size = self
-            .vertices
-            .iter()
-            .fold(0.0f64, |m, v| m.max(v.abs().max_element()))
-            .max(f64::MIN_POSITIVE);
-        let tolerance = 1e-9 * size;
-        // One patch per quad gives its plane; every corner of every other quad is checked.
-        let mut planes: Vec<(usize, DVec3, DVec3)> = Vec::new();
-        for p in &self.patches {
-            if planes.last().is_none_or(|l| l.0 != p.quad) {
-                planes.push((p.quad, p.normal, p.corners[0]));
-            }
-        }
-        planes.iter().all(|&(qi, n, on)| {
-            self.patches
-                .iter()
-                .filter(|p| p.quad != qi)
-                .all(|p| p.corners.iter().all(|c| n.dot(*c - on) >= -tolerance))
-        })
+        // The quads were checked when the room was built, so `new` cannot fail here.
+        visibility::Occluders::new(&self.quad_corners()).is_ok_and(|o| o.is_empty())
     }
 
     /// The accurate form-factor method for this room, luz's default: the contour integral of
