@@ -26,6 +26,7 @@
 use super::exercise::{Exercise, GivenValue};
 use crate::intersect::Ray;
 use crate::intersect::sphere::Sphere;
+use crate::local::{LightTerm, Material, Specular, light_contribution};
 use crate::photometry::{cone_solid_angle, flux_from_intensity, intensity_from_flux};
 use crate::report::{Lang, Solution, Value};
 use glam::DVec3;
@@ -313,26 +314,28 @@ fn unnormalised_normal(e: &Exercise, f: &mut Found) {
     if (raw.length() - 1.0).abs() <= 1e-9 {
         return;
     }
-    // Solving with a normal of length |N| is not possible (the library refuses non-unit
-    // normals), so the wrong answers follow Eq. 6.3 with the raw N, written out here.
+    // The solver refuses a normal that is not unit, but the local model's per-light terms take
+    // N as they are given it (Eq. 6.3 with N·L and R = 2N(N·L) − L): the raw N goes there.
     let values = (|| {
         let (p, light, eye) = (vec3(e, "P")?, vec3(e, "F")?, vec3(e, "O")?);
         let l = (light - p).normalize_or_zero();
         let v = (eye - p).normalize_or_zero();
-        let n_dot_l = raw.dot(l).max(0.0);
-        let r = 2.0 * raw * raw.dot(l) - l;
-        let rv = r.dot(v).max(0.0);
         let i = number(e, "I")?;
         let attenuation = match e.id.as_str() {
             "6.12" => 1.0 / (light - p).length_squared(),
             _ => 1.0,
         };
         // No ambient light in either exercise (I_A = 0).
-        let case = |kd: f64, ks: f64, n: f64| attenuation * i * (kd * n_dot_l + ks * rv.powf(n));
+        let case = |kd: f64, ks: f64, n: f64| {
+            let m = Material::new(0.0, kd, ks, n).ok()?;
+            let term = LightTerm::new(i, attenuation, l);
+            let c = light_contribution(&m, &term, raw, v, Specular::Phong).ok()?;
+            Some(c.diffuse + c.specular)
+        };
         Some([
-            case(number(e, "kd_lambert")?, 0.0, 1.0),
-            case(number(e, "kd")?, number(e, "ks")?, number(e, "n_broad")?),
-            case(number(e, "kd")?, number(e, "ks")?, number(e, "n_sharp")?),
+            case(number(e, "kd_lambert")?, 0.0, 1.0)?,
+            case(number(e, "kd")?, number(e, "ks")?, number(e, "n_broad")?)?,
+            case(number(e, "kd")?, number(e, "ks")?, number(e, "n_sharp")?)?,
         ])
     })();
     if let Some(values) = values {

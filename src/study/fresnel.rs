@@ -176,25 +176,14 @@ pub fn study(reps: usize) -> Table {
     let from_cos = w0 <= 1e-6 && ns[0] <= ns[1];
     t.findings = vec![
         Texts::by(|l| {
-            let n = |x: f64| l.num_to(x, 2);
+            let [e0, t0, e1, t1, e2, t2] =
+                [w0, ns[0], w1, ns[1], w2, ns[2]].map(|x| l.num_to(x, 2));
             match l {
                 Lang::En => format!(
-                    "exact from cos θ: largest error {}, {} ns per call; from θ: {}, {} ns; Schlick: {}, {} ns",
-                    n(w0),
-                    n(ns[0]),
-                    n(w1),
-                    n(ns[1]),
-                    n(w2),
-                    n(ns[2])
+                    "exact from cos θ: largest error {e0}, {t0} ns per call; from θ: {e1}, {t1} ns; Schlick: {e2}, {t2} ns"
                 ),
                 Lang::Pt => format!(
-                    "exata de cos θ: maior erro {}, {} ns por chamada; de θ: {}, {} ns; Schlick: {}, {} ns",
-                    n(w0),
-                    n(ns[0]),
-                    n(w1),
-                    n(ns[1]),
-                    n(w2),
-                    n(ns[2])
+                    "exata de cos θ: maior erro {e0}, {t0} ns por chamada; de θ: {e1}, {t1} ns; Schlick: {e2}, {t2} ns"
                 ),
             }
         }),

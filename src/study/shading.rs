@@ -225,25 +225,14 @@ pub fn study(reps: usize) -> Table {
         .collect();
     t.findings = vec![
         Texts::by(|l| {
-            let n = |x: f64| l.num_to(x, 2);
+            let [flat64, gouraud64, phong64, flat128, gouraud128, phong128] =
+                [i64[0], i64[1], i64[2], i128[0], i128[1], i128[2]].map(|x| l.num_to(x, 2));
             match l {
                 Lang::En => format!(
-                    "inside the silhouette at 64 segments: flat {}, Gouraud {}, Phong {} rms (of a peak of 1); at 128: {}, {}, {} — flat falls like 1/n, Gouraud and Phong like 1/n², Phong about 8 times lower",
-                    n(i64[0]),
-                    n(i64[1]),
-                    n(i64[2]),
-                    n(i128[0]),
-                    n(i128[1]),
-                    n(i128[2])
+                    "inside the silhouette at 64 segments: flat {flat64}, Gouraud {gouraud64}, Phong {phong64} rms (of a peak of 1); at 128: {flat128}, {gouraud128}, {phong128} — flat falls like 1/n, Gouraud and Phong like 1/n², Phong about 8 times lower"
                 ),
                 Lang::Pt => format!(
-                    "dentro da silhueta com 64 segmentos: constante {}, Gouraud {}, Phong {} rms (de um pico de 1); com 128: {}, {}, {} — o constante cai como 1/n, Gouraud e Phong como 1/n², Phong cerca de 8 vezes menor",
-                    n(i64[0]),
-                    n(i64[1]),
-                    n(i64[2]),
-                    n(i128[0]),
-                    n(i128[1]),
-                    n(i128[2])
+                    "dentro da silhueta com 64 segmentos: constante {flat64}, Gouraud {gouraud64}, Phong {phong64} rms (de um pico de 1); com 128: {flat128}, {gouraud128}, {phong128} — o constante cai como 1/n, Gouraud e Phong como 1/n², Phong cerca de 8 vezes menor"
                 ),
             }
         }),
@@ -258,21 +247,13 @@ pub fn study(reps: usize) -> Table {
             ),
         }),
         Texts::by(|l| {
-            let n = |x: f64| l.num_to(x, 2);
+            let [phong, gouraud, flat, rays] = [ms[0], ms[1], ms[2], ms[3]].map(|x| l.num_to(x, 2));
             match l {
                 Lang::En => format!(
-                    "cost: Phong at 64 segments {} ms per frame, Gouraud {} ms, flat {} ms; exact per-pixel rays {} ms — for a single sphere the ray is exact and no dearer; meshes pay where shapes are not spheres",
-                    n(ms[0]),
-                    n(ms[1]),
-                    n(ms[2]),
-                    n(ms[3])
+                    "cost: Phong at 64 segments {phong} ms per frame, Gouraud {gouraud} ms, flat {flat} ms; exact per-pixel rays {rays} ms — for a single sphere the ray is exact and no dearer; meshes pay where shapes are not spheres"
                 ),
                 Lang::Pt => format!(
-                    "custo: Phong com 64 segmentos {} ms por quadro, Gouraud {} ms, constante {} ms; raios exatos por pixel {} ms — para uma única esfera o raio é exato e não mais caro; malhas compensam onde as formas não são esferas",
-                    n(ms[0]),
-                    n(ms[1]),
-                    n(ms[2]),
-                    n(ms[3])
+                    "custo: Phong com 64 segmentos {phong} ms por quadro, Gouraud {gouraud} ms, constante {flat} ms; raios exatos por pixel {rays} ms — para uma única esfera o raio é exato e não mais caro; malhas compensam onde as formas não são esferas"
                 ),
             }
         }),

@@ -281,26 +281,21 @@ fn scale_finding(t: &Table) -> Texts {
                 "—".into()
             }
         };
+        let [
+            bvh1k,
+            flat1k,
+            bvh10k,
+            flat10k,
+            bvh_growth,
+            flat_growth,
+            bvh_big,
+        ] = v.map(n);
         match l {
             Lang::En => format!(
-                "BVH: faster than the flat list from {cross} objects on (the tracer uses it from {from}); 1024 spheres {} ms per frame against {} ms flat, 10,000 {} ms against {} ms; from 128 to 10,000 objects the BVH's time grows ×{} (log₂ N grows ×1.9) and the list's ×{}; from 10,000 to 100,000 ×{} (log₂ N ×1.25: the larger tree misses the caches); the images are the same bit for bit where both were rendered ({same} counts)",
-                n(v[0]),
-                n(v[1]),
-                n(v[2]),
-                n(v[3]),
-                n(v[4]),
-                n(v[5]),
-                n(v[6])
+                "BVH: faster than the flat list from {cross} objects on (the tracer uses it from {from}); 1024 spheres {bvh1k} ms per frame against {flat1k} ms flat, 10,000 {bvh10k} ms against {flat10k} ms; from 128 to 10,000 objects the BVH's time grows ×{bvh_growth} (log₂ N grows ×1.9) and the list's ×{flat_growth}; from 10,000 to 100,000 ×{bvh_big} (log₂ N ×1.25: the larger tree misses the caches); the images are the same bit for bit where both were rendered ({same} counts)"
             ),
             Lang::Pt => format!(
-                "BVH: mais rápida que a lista simples a partir de {cross} objetos (o traçador a usa a partir de {from}); 1024 esferas {} ms por quadro contra {} ms na lista, 10 000 {} ms contra {} ms; de 128 a 10 000 objetos o tempo da BVH cresce ×{} (log₂ N cresce ×1,9) e o da lista ×{}; de 10 000 a 100 000 ×{} (log₂ N ×1,25: a árvore maior não cabe nos caches); as imagens são idênticas bit a bit onde as duas foram feitas ({same} contagens)",
-                n(v[0]),
-                n(v[1]),
-                n(v[2]),
-                n(v[3]),
-                n(v[4]),
-                n(v[5]),
-                n(v[6])
+                "BVH: mais rápida que a lista simples a partir de {cross} objetos (o traçador a usa a partir de {from}); 1024 esferas {bvh1k} ms por quadro contra {flat1k} ms na lista, 10 000 {bvh10k} ms contra {flat10k} ms; de 128 a 10 000 objetos o tempo da BVH cresce ×{bvh_growth} (log₂ N cresce ×1,9) e o da lista ×{flat_growth}; de 10 000 a 100 000 ×{bvh_big} (log₂ N ×1,25: a árvore maior não cabe nos caches); as imagens são idênticas bit a bit onde as duas foram feitas ({same} contagens)"
             ),
         }
     })
