@@ -883,3 +883,87 @@ fn a_closed_room_with_an_occluder_keeps_its_energy() {
         .fold(0.0, f64::max);
     assert!(unclipped > 1.05, "{unclipped}");
 }
+
+/// No seam where two coplanar quads of one material meet: a 2 × 2 square cut into a left quad
+/// of 2 × 2 patches and a right one of 3 × 3, so the right quad's corners fall inside the left
+/// one's patch edges (T-junctions). The patches carry a linear field B = 1 + x + y/2. Rendered
+/// head-on (60 pixels per unit, so the field's slope is 0.017 per pixel), the colour changes
+/// across the shared line x = 0 (measured 0.033) by no more than between neighbouring columns
+/// elsewhere (up to 0.036 where the fans' triangles meet): under 0.05. Shaded quad by quad (each
+/// side's vertices averaging only its own patches) the jump is 0.51.
+#[test]
+fn coplanar_quads_meet_without_a_seam() {
+    use luz::camera::Camera;
+    use luz::radiosity::RoomSpec;
+    let spec = RoomSpec::from_json(
+        r#"{ "quads": [
+          { "corners": [[-1,-1,0],[0,-1,0],[0,1,0],[-1,1,0]], "reflectance": 0.5, "subdivision": 2 },
+          { "corners": [[0,-1,0],[1,-1,0],[1,1,0],[0,1,0]], "reflectance": 0.5, "subdivision": 3 } ] }"#,
+    )
+    .unwrap();
+    let room = spec.build().unwrap();
+    let b: Vec<[f64; 3]> = room
+        .patches
+        .iter()
+        .map(|p| [1.0 + p.center.x + 0.5 * p.center.y; 3])
+        .collect();
+    // 2 units across 120 pixels: the camera at distance 1/tan(30°) sees exactly the square.
+    let d = 1.0 / 30f64.to_radians().tan();
+    let cam = Camera::new(
+        DVec3::new(0.0, 0.0, d),
+        DVec3::ZERO,
+        DVec3::Y,
+        60.0,
+        120,
+        120,
+    )
+    .unwrap();
+    let im = room.render(&room.vertex_radiosity(&b), &cam).unwrap();
+    let jump = |x: usize| {
+        (5..115)
+            .map(|y| (im.pixel(x + 1, y)[0] - im.pixel(x, y)[0]).abs())
+            .fold(0.0, f64::max)
+    };
+    let seam = jump(59); // columns 59 and 60 lie either side of x = 0
+    let elsewhere = (5..115)
+        .filter(|x| !(58..=60).contains(x))
+        .map(jump)
+        .fold(0.0, f64::max);
+    assert!(
+        seam < 0.05,
+        "jump across the seam {seam}, elsewhere {elsewhere}"
+    );
+    assert!(elsewhere < 0.05, "elsewhere {elsewhere}");
+    // Each vertex on the line x = 0 is one value whichever quad it belongs to.
+    let v = room.vertex_radiosity(&b);
+    for (i, p) in room.vertices.iter().enumerate() {
+        for (j, q) in room.vertices.iter().enumerate() {
+            if p.distance(*q) < 1e-12 {
+                assert_eq!(v[i], v[j], "vertices {i} and {j} at {p}");
+            }
+        }
+    }
+}
+
+/// A surface is one material: a lamp set into a ceiling (coplanar, another emission) keeps its
+/// edge, and so does a quad of another reflectance.
+#[test]
+fn a_lamp_in_a_ceiling_keeps_its_edge() {
+    use luz::radiosity::RoomSpec;
+    let spec = RoomSpec::from_json(
+        r#"{ "subdivision": 1, "quads": [
+          { "corners": [[0,0,0],[1,0,0],[1,1,0],[0,1,0]], "reflectance": 0.5 },
+          { "corners": [[1,0,0],[2,0,0],[2,1,0],[1,1,0]], "reflectance": 0.5, "emission": 1 },
+          { "corners": [[2,0,0],[3,0,0],[3,1,0],[2,1,0]], "reflectance": 0.7 } ] }"#,
+    )
+    .unwrap();
+    let v = spec
+        .build()
+        .unwrap()
+        .vertex_radiosity(&[[1.0; 3], [5.0; 3], [2.0; 3]]);
+    // Vertex 1 (quad 0 at x = 1), 4 (quad 1 at x = 1), 5 (quad 1 at x = 2), 8 (quad 2 at x = 2).
+    assert_eq!(
+        (v[1], v[4], v[5], v[8]),
+        ([1.0; 3], [5.0; 3], [5.0; 3], [2.0; 3])
+    );
+}

@@ -9,6 +9,13 @@ radiance that comes back (a Lambertian surface leaves the same radiance in every
 noise is the standard error over independent passes. It writes cornell-reference.json beside
 the room: per patch and per quad, B (RGB) and its standard error.
 
+With --image PNG it renders the room's camera view instead (the path tracer, --image-spp paths
+per pixel, a box filter) and tone-maps it as luz does: round(255 clamp(pi L x exposure)^(1/2.2)),
+pi L being the radiosity a Lambertian surface of radiance L has; pass the exposure luz reports
+("image written to ... (exposure X)") so the two images compare like with like:
+    luz radiosity exercises/rooms/cornell-box.json --subdivision 12 --resolution 128 -o luz.png
+    .../python exercises/rooms/cornell_reference.py --image ref.png --exposure X
+
 Install and run (the CPU variant llvm_ad_rgb needs Debian's libllvm19):
     python3 -m venv /tmp/mi && /tmp/mi/bin/pip install mitsuba==3.6.4 numpy
     apt-get install libllvm19
@@ -78,6 +85,25 @@ def scene_of(room, folder):
                          **shapes})
 
 
+def render_image(scene, cam, a):
+    """The camera's view, tone-mapped as luz tone-maps its renders, written as an 8-bit PNG."""
+    import numpy as np
+    sensor = mi.load_dict({
+        "type": "perspective", "fov": cam["vfov"], "fov_axis": "y",
+        "to_world": mi.ScalarTransform4f().look_at(origin=cam["position"],
+                                                   target=cam["look_at"], up=cam["up"]),
+        "film": {"type": "hdrfilm", "width": cam["width"], "height": cam["height"],
+                 "rfilter": {"type": "box"}},
+        "sampler": {"type": "independent", "sample_count": a.image_spp}})
+    start = time.time()
+    L = np.array(mi.render(scene, sensor=sensor, spp=a.image_spp))[:, :, :3]
+    v = np.clip(math.pi * L * a.exposure, 0.0, 1.0)
+    levels = np.round(255.0 * v ** (1.0 / 2.2)).astype(np.uint8)
+    mi.util.write_bitmap(a.image, levels, write_async=False)
+    print(f"{a.image}: {cam['width']} x {cam['height']}, {a.image_spp} paths per pixel, "
+          f"exposure {a.exposure} ({time.time() - start:.0f} s)")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--subdivision", type=int, default=4)
@@ -86,12 +112,18 @@ def main():
     ap.add_argument("--passes", type=int, default=24)
     ap.add_argument("--room", default=os.path.join(HERE, "cornell-box.json"))
     ap.add_argument("--out", default=os.path.join(HERE, "cornell-reference.json"))
+    ap.add_argument("--image", help="render the camera's view to this PNG instead")
+    ap.add_argument("--exposure", type=float, default=1.0, help="the image's exposure")
+    ap.add_argument("--image-spp", type=int, default=1024, help="paths per pixel of the image")
     a = ap.parse_args()
     mi.set_variant("llvm_ad_rgb")
     room = json.load(open(a.room))
     scale = max(abs(x) for q in room["quads"] for p in q["corners"] for x in p)
     with tempfile.TemporaryDirectory() as folder:
         scene = scene_of(room, folder)
+    if a.image:
+        render_image(scene, room["camera"], a)
+        return
     s, k = a.subdivision, a.strata
     # Points, directions and weights for every patch, in luz's patch order (quad, row j, column i).
     origins, dirs, weights, patch_of, patches = [], [], [], [], []

@@ -72,6 +72,8 @@ struct Out<'a> {
     seconds_form_factors: f64,
     seconds_solve: f64,
     image: Option<String>,
+    /// The render's exposure (the automatic one unless `--exposure` set it).
+    exposure: Option<f64>,
 }
 
 /// Reads the room file; every failure names the file.
@@ -183,7 +185,7 @@ pub fn run(a: &Args) -> Result<String, Failure> {
     let t1 = Instant::now();
     let sol = room.solve(&f, a.solver, &opts)?;
     let t_solve = t1.elapsed().as_secs_f64();
-    let mut image_path = None;
+    let (mut image_path, mut image_exposure) = (None, None);
     let to_stderr = output.as_ref().is_some_and(OutputFile::is_stdout);
     if let (Some(output), Some(image_format), Some(camera)) = (output, image_format, camera) {
         let path = output.path();
@@ -195,6 +197,7 @@ pub fn run(a: &Args) -> Result<String, Failure> {
             room.render_antialiased(&room.vertex_radiosity(&sol.radiosity), &camera, a.samples)?;
         write_atomically(&output, &image_format.encode(&image, exposure)?)?;
         image_path = Some(path.display().to_string());
+        image_exposure = Some(exposure);
     }
     let channels: Vec<ChannelOut> = sol
         .channels
@@ -230,6 +233,7 @@ pub fn run(a: &Args) -> Result<String, Failure> {
         seconds_form_factors: t_ff,
         seconds_solve: t_solve,
         image: image_path,
+        exposure: image_exposure,
     };
     let report = match a.format {
         Format::Json => serde_json::to_string_pretty(&out)? + "\n",
@@ -382,11 +386,13 @@ fn text(o: &Out, l: Lang) -> String {
             fixed(p.radiosity[2], 5)
         );
     }
-    if let Some(path) = &o.image {
+    if let (Some(path), Some(exposure)) = (&o.image, o.exposure) {
         let _ = writeln!(
             s,
-            "\n{} {path}",
-            pick("image written to", "imagem gravada em")
+            "\n{} {path} ({} {})",
+            pick("image written to", "imagem gravada em"),
+            pick("exposure", "exposição"),
+            fixed(exposure, 4)
         );
     }
     s

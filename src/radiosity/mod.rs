@@ -26,6 +26,7 @@
 pub mod form_factor;
 pub mod form_factor_matrix;
 pub mod hemicube;
+mod smooth;
 pub mod solve;
 pub mod visibility;
 
@@ -653,8 +654,10 @@ impl Room {
     }
 
     /// The radiosity at each vertex: the arithmetic mean of the patches around it (§6.4). The
-    /// vertices of one quad are shared by its patches only, so each surface keeps its own
-    /// values along a crease.
+    /// vertices of one quad are shared by its patches; across quads, the patches of every
+    /// quad of the same *surface* (coplanar, same reflectance and emission) that touch the
+    /// vertex count too, as a corner or anywhere on an edge, so the display has no seam where
+    /// such quads meet. A crease, or a lamp set into a ceiling, keeps each side's own values.
     ///
     /// ```
     /// use luz::radiosity::RoomSpec;
@@ -665,17 +668,34 @@ impl Room {
     /// let v = room.vertex_radiosity(&b);
     /// assert_eq!(v[4], [2.5; 3]); // the centre vertex touches all four patches
     /// assert_eq!(v[0], [1.0; 3]); // a corner touches one
+    ///
+    /// // The same square as two quads, each one patch: the two vertices on the line between
+    /// // them are each the mean of both patches, on both sides.
+    /// let spec = RoomSpec::from_json(r#"{ "subdivision": 1, "quads": [
+    ///   { "corners": [[0,0,0],[0.5,0,0],[0.5,1,0],[0,1,0]], "reflectance": 0.5 },
+    ///   { "corners": [[0.5,0,0],[1,0,0],[1,1,0],[0.5,1,0]], "reflectance": 0.5 } ] }"#)?;
+    /// let v = spec.build()?.vertex_radiosity(&[[1.0; 3], [3.0; 3]]);
+    /// assert_eq!((v[0], v[1], v[4]), ([1.0; 3], [2.0; 3], [2.0; 3]));
     /// # Ok::<(), luz::Error>(())
     /// ```
     pub fn vertex_radiosity(&self, patch_radiosity: &[[f64; 3]]) -> Vec<[f64; 3]> {
+        let smoothing = smooth::Smoothing::of(self);
         let mut sum = vec![[0.0; 3]; self.vertices.len()];
         let mut count = vec![0usize; self.vertices.len()];
+        let mut add = |v: usize, b: &[f64; 3]| {
+            for c in 0..3 {
+                sum[v][c] += b[c];
+            }
+            count[v] += 1;
+        };
         for (p, b) in self.patches.iter().zip(patch_radiosity) {
             for &v in &p.vertices {
-                for c in 0..3 {
-                    sum[v][c] += b[c];
-                }
-                count[v] += 1;
+                add(v, b);
+            }
+        }
+        for (v, patches) in smoothing.touching.iter().enumerate() {
+            for &p in patches {
+                add(v, &patch_radiosity[p]);
             }
         }
         sum.iter()
@@ -691,8 +711,9 @@ impl Room {
     }
 
     /// Renders the room from `camera` with Gouraud shading of the vertex radiosities: each
-    /// patch is split into two triangles, projected, clipped at the near plane, and filled with
-    /// a depth buffer; inside a triangle the colour is [`crate::shading::gouraud`] of the
+    /// patch is split into two triangles (a fan from its centre through the other quads'
+    /// vertices on its edges, where a coplanar quad of the same material meets it at a
+    /// T-junction), projected, clipped at the near plane, and filled with a depth buffer; inside a triangle the colour is [`crate::shading::gouraud`] of the
     /// perspective-correct barycentric weights. Linear values (tone-map with
     /// [`Image::to_rgb8`]).
     ///
@@ -718,17 +739,39 @@ impl Room {
             1e3 * self.extent().max(1e-9),
         );
         let to_screen = camera.viewport() * camera.projection(near, far);
-        for p in &self.patches {
-            for tri in [[0, 1, 2], [0, 2, 3]] {
-                let idx = tri.map(|k| p.vertices[k]);
-                let cam = idx.map(|v| view.transform_point3(self.vertices[v]));
-                let colours = idx.map(|v| vertex_radiosity[v]);
-                crate::raster::rasterize(cam, &to_screen, near, &mut depth, |x, y, w, _| {
-                    let rgb = [0, 1, 2].map(|c| {
-                        crate::shading::gouraud(w, [colours[0][c], colours[1][c], colours[2][c]])
-                    });
-                    image.set(x, y, rgb);
+        let smoothing = smooth::Smoothing::of(self);
+        let mut triangle = |points: [DVec3; 3], colours: [[f64; 3]; 3]| {
+            let cam = points.map(|p| view.transform_point3(p));
+            crate::raster::rasterize(cam, &to_screen, near, &mut depth, |x, y, w, _| {
+                let rgb = [0, 1, 2].map(|c| {
+                    crate::shading::gouraud(w, [colours[0][c], colours[1][c], colours[2][c]])
                 });
+                image.set(x, y, rgb);
+            });
+        };
+        for (p, outline) in self.patches.iter().zip(&smoothing.outline) {
+            match outline {
+                None => {
+                    for tri in [[0, 1, 2], [0, 2, 3]] {
+                        let idx = tri.map(|k| p.vertices[k]);
+                        triangle(
+                            idx.map(|v| self.vertices[v]),
+                            idx.map(|v| vertex_radiosity[v]),
+                        );
+                    }
+                }
+                Some(ring) => {
+                    // Other quads' vertices on its edges: a fan from the centre through all.
+                    let (centre, value) =
+                        smooth::fan_centre(&p.corners, p.vertices.map(|v| vertex_radiosity[v]));
+                    for (k, &a) in ring.iter().enumerate() {
+                        let b = ring[(k + 1) % ring.len()];
+                        triangle(
+                            [centre, self.vertices[a], self.vertices[b]],
+                            [value, vertex_radiosity[a], vertex_radiosity[b]],
+                        );
+                    }
+                }
             }
         }
         Ok(image)
