@@ -55,6 +55,8 @@ struct Scratch {
     local: Vec<DVec3>,
     clipped: Vec<DVec3>,
     proj: Vec<(f64, f64)>,
+    /// The depths λ of one row's span, computed before they are compared.
+    lambda: Vec<f64>,
 }
 
 /// The item buffer's mark for a cell that sees nothing, or the back of a polygon.
@@ -116,20 +118,71 @@ pub fn hemicube_sum(resolution: usize) -> Result<f64> {
 #[derive(Debug, Clone)]
 pub struct Hemicube {
     n: usize,
+    /// The cell centres' coordinate −1 + (c + ½) 2/N along a row (or column), c = 0..N.
+    centres: Vec<f64>,
     /// Row-major N × N deltas of the top face.
     top: Vec<f64>,
     /// Row-major (N/2 rows of height, N columns) deltas of one side face.
     side: Vec<f64>,
 }
 
-/// One face of the hemicube as a camera: forward, right and up axes in world space, and the
-/// range of the up coordinate it covers (the top face [−1, 1], the sides [0, 1]).
+/// One face of the hemicube as a camera. Its right, up and forward axes are ±u, ±v or w of the
+/// patch's frame (u, v, w), so a point's face coordinates are its frame coordinates
+/// (d·u, d·v, d·w) permuted and negated, computed once per patch for all five faces: `axes[k]`
+/// is the frame coordinate the face's k-th axis takes and `signs[k]` its sign. Negating a
+/// dot product is exact, so these are the dot products with the face's own axes, bit for bit.
+/// `side`: the range of the up coordinate it covers (the top face [−1, 1], the sides [0, 1]).
 struct Face {
-    forward: DVec3,
-    right: DVec3,
-    up: DVec3,
+    axes: [usize; 3],
+    signs: [f64; 3],
     side: bool,
 }
+
+impl Face {
+    /// The face coordinates (right, up, forward) of a point with frame coordinates `f`.
+    #[inline]
+    fn local(&self, f: DVec3) -> DVec3 {
+        let f = f.to_array();
+        DVec3::new(
+            self.signs[0] * f[self.axes[0]],
+            self.signs[1] * f[self.axes[1]],
+            self.signs[2] * f[self.axes[2]],
+        )
+    }
+}
+
+/// The top face (right u, up v, forward w) and the four sides (forward ±u or ±v, up w).
+const CUBE_FACES: [Face; 5] = [
+    Face {
+        axes: [0, 1, 2],
+        signs: [1.0, 1.0, 1.0],
+        side: false,
+    },
+    // forward u, right v
+    Face {
+        axes: [1, 2, 0],
+        signs: [1.0, 1.0, 1.0],
+        side: true,
+    },
+    // forward −u, right −v
+    Face {
+        axes: [1, 2, 0],
+        signs: [-1.0, 1.0, -1.0],
+        side: true,
+    },
+    // forward v, right −u
+    Face {
+        axes: [0, 2, 1],
+        signs: [-1.0, 1.0, 1.0],
+        side: true,
+    },
+    // forward −v, right u
+    Face {
+        axes: [0, 2, 1],
+        signs: [1.0, 1.0, -1.0],
+        side: true,
+    },
+];
 
 impl Hemicube {
     /// A hemicube of resolution N (even, 2 to 4096).
@@ -162,7 +215,13 @@ impl Hemicube {
         let total = top.iter().sum::<f64>() + 4.0 * side.iter().sum::<f64>();
         top.iter_mut().for_each(|d| *d /= total);
         side.iter_mut().for_each(|d| *d /= total);
-        Ok(Self { n, top, side })
+        let centres = (0..n).map(c).collect();
+        Ok(Self {
+            n,
+            centres,
+            top,
+            side,
+        })
     }
 
     /// The unnormalised sum of the midpoint deltas (before the scaling to 1).
@@ -247,38 +306,6 @@ impl Hemicube {
     ) -> Result<Vec<f64>> {
         let w = unit("normal", normal)?;
         let (u, v) = w.any_orthonormal_pair();
-        let cube_faces = [
-            Face {
-                forward: w,
-                right: u,
-                up: v,
-                side: false,
-            },
-            Face {
-                forward: u,
-                right: v,
-                up: w,
-                side: true,
-            },
-            Face {
-                forward: -u,
-                right: -v,
-                up: w,
-                side: true,
-            },
-            Face {
-                forward: v,
-                right: -u,
-                up: w,
-                side: true,
-            },
-            Face {
-                forward: -v,
-                right: u,
-                up: w,
-                side: true,
-            },
-        ];
         let n = self.n;
         let mut result = vec![0.0; polygons.len()];
         let mut depth = vec![f64::INFINITY; n * n];
@@ -293,23 +320,37 @@ impl Hemicube {
                 }
             })
             .collect();
-        // A polygon wholly below the hemicube's base (every corner at or behind the patch's
-        // plane) projects onto no cell of any face (rows start at t > 0): skip it once.
-        let ahead: Vec<usize> = (0..polygons.len())
-            .filter(|&id| Some(id) != skip)
-            .filter(|&id| polygons[id].iter().any(|p| (*p - center).dot(w) > 0.0))
-            .collect();
+        // Every corner's frame coordinates (d·u, d·v, d·w), d = corner − centre, once for all
+        // five faces. A polygon wholly below the hemicube's base (every corner at or behind the
+        // patch's plane, d·w ≤ 0) projects onto no cell of any face (rows start at t > 0):
+        // skip it once.
+        let mut frame: Vec<DVec3> = Vec::new();
+        let mut ahead: Vec<(usize, std::ops::Range<usize>)> = Vec::new();
+        for (id, poly) in polygons.iter().enumerate() {
+            if Some(id) == skip {
+                continue;
+            }
+            let start = frame.len();
+            frame.extend(poly.iter().map(|p| {
+                let d = *p - center;
+                DVec3::new(d.dot(u), d.dot(v), d.dot(w))
+            }));
+            if frame[start..].iter().any(|f| f.z > 0.0) {
+                ahead.push((id, start..frame.len()));
+            } else {
+                frame.truncate(start);
+            }
+        }
         let mut scratch = Scratch::default();
-        for face in &cube_faces {
+        for face in &CUBE_FACES {
             let rows = if face.side { n / 2 } else { n };
             depth[..rows * n].fill(f64::INFINITY);
             item[..rows * n].fill(NO_RECEIVER);
-            for &id in &ahead {
+            for (id, corners) in &ahead {
                 self.rasterize(
                     face,
-                    center,
-                    &polygons[id],
-                    marks[id],
+                    &frame[corners.clone()],
+                    marks[*id],
                     rows,
                     &mut scratch,
                     &mut depth,
@@ -317,10 +358,19 @@ impl Hemicube {
                 );
             }
             let deltas = if face.side { &self.side } else { &self.top };
-            for (cell, &id) in item[..rows * n].iter().enumerate() {
-                if id != NO_RECEIVER {
-                    result[id] += deltas[cell];
+            // Summed run by run: a run of cells of one polygon adds into a local sum in the
+            // cells' order (the same additions as one by one into the result, not waiting on
+            // memory for each).
+            let mut cells = item[..rows * n].iter().zip(deltas).peekable();
+            while let Some((&id, &delta)) = cells.next() {
+                if id == NO_RECEIVER {
+                    continue;
                 }
+                let mut sum = result[id] + delta;
+                while let Some((_, &d)) = cells.next_if(|&(&next, _)| next == id) {
+                    sum += d;
+                }
+                result[id] = sum;
             }
         }
         Ok(result)
@@ -332,8 +382,7 @@ impl Hemicube {
     fn rasterize(
         &self,
         face: &Face,
-        center: DVec3,
-        poly: &[DVec3],
+        frame: &[DVec3],
         id: usize,
         rows: usize,
         scratch: &mut Scratch,
@@ -346,12 +395,10 @@ impl Hemicube {
             local,
             clipped,
             proj,
+            lambda,
         } = scratch;
         local.clear();
-        local.extend(poly.iter().map(|p| {
-            let d = *p - center;
-            DVec3::new(d.dot(face.right), d.dot(face.up), d.dot(face.forward))
-        }));
+        local.extend(frame.iter().map(|&f| face.local(f)));
         if local.len() < 3 || local.iter().all(|p| p.z <= 0.0) {
             return; // degenerate, or wholly behind the face: clipped away below
         }
@@ -434,18 +481,28 @@ impl Hemicube {
             if c1 < 0.0 {
                 continue;
             }
-            for c in c0..=(c1 as usize) {
-                let s = -1.0 + (c as f64 + 0.5) * h;
-                // Along the cell's ray X = λ (s, t, 1), the plane is at λ = k / (m·(s, t, 1)).
-                let denom = m.x * s + m.y * t + m.z;
-                if denom == 0.0 {
-                    continue;
-                }
-                let lambda = k / denom;
-                let cell = r * n + c;
-                if lambda > 0.0 && lambda < depth[cell] {
-                    depth[cell] = lambda;
-                    item[cell] = id;
+            // Along the cell's ray X = λ (s, t, 1), the plane is at λ = k / (m·(s, t, 1)); first
+            // every λ of the span (no branches: the compiler's vector code), then the depth
+            // test. k ≠ 0 (above), so where m·(s, t, 1) = 0 the ray is parallel to the plane
+            // and λ = ±∞ passes no test.
+            let c1 = c1 as usize;
+            if c0 > c1 {
+                continue; // no cell centre in the span
+            }
+            lambda.clear();
+            lambda.extend(
+                self.centres[c0..=c1]
+                    .iter()
+                    .map(|&s| k / (m.x * s + m.y * t + m.z)),
+            );
+            let row = r * n;
+            let cells = depth[row + c0..=row + c1]
+                .iter_mut()
+                .zip(&mut item[row + c0..=row + c1]);
+            for ((d, it), &l) in cells.zip(lambda.iter()) {
+                if l > 0.0 && l < *d {
+                    *d = l;
+                    *it = id;
                 }
             }
         }
