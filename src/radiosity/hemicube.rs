@@ -448,9 +448,9 @@ impl Hemicube {
             .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
                 (a.min(p.1), b.max(p.1))
             });
-        let row_of = |t: f64| ((t - t_lo) / h - 0.5).ceil();
+        let row_of = |t: f64| ceil((t - t_lo) / h - 0.5);
         let r0 = row_of(pt_min).max(0.0) as usize;
-        let r1 = (((pt_max - t_lo) / h - 0.5).floor()).min(rows as f64 - 1.0);
+        let r1 = floor((pt_max - t_lo) / h - 0.5).min(rows as f64 - 1.0);
         if r1 < 0.0 {
             return;
         }
@@ -476,8 +476,8 @@ impl Hemicube {
             if s_min > s_max {
                 continue;
             }
-            let c0 = ((s_min + 1.0) / h - 0.5).ceil().max(0.0) as usize;
-            let c1 = ((s_max + 1.0) / h - 0.5).floor().min(n as f64 - 1.0);
+            let c0 = ceil((s_min + 1.0) / h - 0.5).max(0.0) as usize;
+            let c1 = floor((s_max + 1.0) / h - 0.5).min(n as f64 - 1.0);
             if c1 < 0.0 {
                 continue;
             }
@@ -507,6 +507,28 @@ impl Hemicube {
             }
         }
     }
+}
+
+/// `x.ceil()`, up to the sign of a zero, without the library call the baseline x86-64 target
+/// makes for it (SSE2 has no rounding instruction): a whole number below 2⁶³ in size converts
+/// to i64 and back exactly, and every f64 beyond is whole already (NaN and ±∞ pass through).
+#[inline(always)]
+fn ceil(x: f64) -> f64 {
+    if x.is_nan() || x.abs() >= 9.2e18 {
+        return x;
+    }
+    let t = x as i64 as f64;
+    if t < x { t + 1.0 } else { t }
+}
+
+/// `x.floor()`, likewise.
+#[inline(always)]
+fn floor(x: f64) -> f64 {
+    if x.is_nan() || x.abs() >= 9.2e18 {
+        return x;
+    }
+    let t = x as i64 as f64;
+    if t > x { t - 1.0 } else { t }
 }
 
 /// The form factors from a differential area to each polygon by a hemisphere of N × N cells of
@@ -577,4 +599,47 @@ pub fn hemisphere_form_factors(
         }
     }
     Ok(result)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{ceil, floor};
+
+    /// The fast roundings are the library's on whole numbers, halves, values next to whole
+    /// numbers, the ends of the exact range and beyond, and non-finite values.
+    #[test]
+    fn the_fast_roundings_are_the_librarys() {
+        let mut xs = vec![
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.0,
+            -1.0,
+            2.5,
+            -2.5,
+            1e15 + 0.5,
+            -1e15 - 0.5,
+        ];
+        for k in [
+            -1e18f64, -3.0, -1.0, 0.0, 1.0, 7.0, 4.5e15, 1e18, 9.2e18, 1e300,
+        ] {
+            xs.extend([
+                k,
+                f64::from_bits(k.to_bits() + 1),
+                f64::from_bits(k.to_bits().max(1) - 1),
+            ]);
+        }
+        xs.extend([
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::MAX,
+            f64::MIN_POSITIVE,
+        ]);
+        for x in xs {
+            assert_eq!(ceil(x), x.ceil(), "ceil({x:e})");
+            assert_eq!(floor(x), x.floor(), "floor({x:e})");
+        }
+        assert!(ceil(f64::NAN).is_nan() && floor(f64::NAN).is_nan());
+    }
 }
