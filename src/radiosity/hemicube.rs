@@ -55,8 +55,18 @@ struct Scratch {
     local: Vec<DVec3>,
     clipped: Vec<DVec3>,
     proj: Vec<(f64, f64)>,
+    edges: Vec<Edge>,
     /// The depths λ of one row's span, computed before they are compared.
     lambda: Vec<f64>,
+}
+
+/// An edge of a projected polygon, from a to b in (s, t), and the range of t it spans.
+#[derive(Clone, Copy)]
+struct Edge {
+    a: (f64, f64),
+    b: (f64, f64),
+    lo: f64,
+    hi: f64,
 }
 
 /// The item buffer's mark for a cell that sees nothing, or the back of a polygon.
@@ -395,6 +405,7 @@ impl Hemicube {
             local,
             clipped,
             proj,
+            edges,
             lambda,
         } = scratch;
         local.clear();
@@ -426,8 +437,7 @@ impl Hemicube {
             .fold(0.0f64, |a, p| a.max(p.abs().max_element()));
         let eps = 1e-9 * scale.max(1e-300);
         clipped.clear();
-        for i in 0..local.len() {
-            let (a, b) = (local[i], local[(i + 1) % local.len()]);
+        for (&a, &b) in local.iter().zip(local.iter().cycle().skip(1)) {
             let (ina, inb) = (a.z >= eps, b.z >= eps);
             if ina {
                 clipped.push(a);
@@ -454,13 +464,20 @@ impl Hemicube {
         if r1 < 0.0 {
             return;
         }
+        // The edges (a, b) and the range of t each spans, once for all rows.
+        edges.clear();
+        edges.extend(proj.iter().zip(proj.iter().cycle().skip(1)).map(|(&a, &b)| Edge {
+            a,
+            b,
+            lo: a.1.min(b.1),
+            hi: a.1.max(b.1),
+        }));
         for r in r0..=(r1 as usize) {
             let t = t_lo + (r as f64 + 0.5) * h;
             // The span of s on this row (the polygon is convex).
             let (mut s_min, mut s_max) = (f64::INFINITY, f64::NEG_INFINITY);
-            for i in 0..proj.len() {
-                let (a, b) = (proj[i], proj[(i + 1) % proj.len()]);
-                if !((a.1 <= t && t <= b.1) || (b.1 <= t && t <= a.1)) {
+            for &Edge { a, b, lo, hi } in edges.iter() {
+                if !(lo <= t && t <= hi) {
                     continue;
                 }
                 if a.1 == b.1 {
