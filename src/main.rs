@@ -140,6 +140,10 @@ enum Command {
         /// memory available); a larger room is refused before anything is allocated.
         #[arg(long = "max-memory", value_name = "GIB", allow_hyphen_values = true)]
         max_memory: Option<f64>,
+        /// Adaptive subdivision: solve, cut finer the quads whose neighbouring patches differ
+        /// most (their flux jump), as long as the room stays within PATCHES, and solve again.
+        #[arg(long, value_name = "PATCHES")]
+        adaptive: Option<usize>,
     },
     /// Render a scene with the Whitted ray tracer, or explain one pixel's ray tree.
     Trace {
@@ -529,6 +533,7 @@ fn main() -> ExitCode {
             height,
             samples,
             max_memory,
+            adaptive,
         } => {
             let checked = cli::positive_flag("--tolerance", tolerance)
                 .and_then(|_| {
@@ -570,6 +575,7 @@ fn main() -> ExitCode {
                     height,
                     samples,
                     max_memory_gib: max_memory,
+                    adaptive,
                     lang,
                 })
             }

@@ -443,3 +443,60 @@ fn negative_and_zero_flag_values_are_refused_naming_the_flag() {
         assert!(out.get_output().stdout.is_empty());
     }
 }
+
+/// `--adaptive PATCHES`: the unit cube (6 quads of 4 × 4) refined within 200 patches — two
+/// faces doubled, 96 + 2 × 48 = 192 — says so in the JSON and in the text of both languages;
+/// a budget below the room's own patches, or one whose matrix would pass `--max-memory`, is
+/// refused before any work (exit 2, naming the flag).
+#[test]
+fn adaptive_subdivision_from_the_command_line() {
+    let cube = room("unit-cube.json");
+    let out = luz()
+        .args(["radiosity", &cube, "--adaptive", "200", "--format", "json"])
+        .assert()
+        .success();
+    let json: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
+    assert_eq!(json["patches"].as_array().unwrap().len(), 192);
+    assert_eq!(json["adaptive"]["budget"], 200);
+    assert_eq!(json["adaptive"]["patches_before"], 96);
+    let subs: Vec<u64> = json["adaptive"]["subdivisions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s.as_u64().unwrap())
+        .collect();
+    assert_eq!(subs.iter().filter(|&&s| s == 8).count(), 2, "{subs:?}");
+    assert_eq!(subs.iter().filter(|&&s| s == 4).count(), 4, "{subs:?}");
+    for (lang, words) in [
+        (
+            "en",
+            "adaptive subdivision: 96 → 192 patches (at most 200); quads cut finer:",
+        ),
+        (
+            "pt",
+            "subdivisão adaptativa: 96 → 192 retalhos (no máximo 200); quadriláteros subdivididos:",
+        ),
+    ] {
+        let out = luz()
+            .args(["radiosity", &cube, "--adaptive", "200", "--lang", lang])
+            .assert()
+            .success();
+        let text = String::from_utf8_lossy(&out.get_output().stdout).to_string();
+        assert!(text.contains(words), "{lang}: {text}");
+    }
+    fails_with(
+        &["radiosity", &cube, "--adaptive", "50"],
+        "--adaptive = 50: expected at least the room's 96 patches",
+    );
+    fails_with(
+        &[
+            "radiosity",
+            &cube,
+            "--adaptive",
+            "10000",
+            "--max-memory",
+            "0.25",
+        ],
+        "10000 patches need a 10000 × 10000 form-factor matrix",
+    );
+}

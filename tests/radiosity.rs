@@ -629,34 +629,93 @@ fn cornell_box_against_the_path_traced_reference() {
     let s = room
         .solve(&f, Solver::GaussSeidel, &SolveOptions::default())
         .unwrap();
-    let quads = reference["quads"].as_array().unwrap();
-    assert_eq!(quads.len(), spec.quads.len());
-    for (qi, q) in quads.iter().enumerate() {
-        let (mut area, mut b) = (0.0, [0.0; 3]);
-        for (p, bp) in room.patches.iter().zip(&s.radiosity) {
-            if p.quad == qi {
-                area += p.area;
-                for c in 0..3 {
-                    b[c] += p.area * bp[c];
-                }
-            }
-        }
-        let name = q["name"].as_str().unwrap();
-        for c in 0..3 {
-            let r = q["B"][c].as_f64().unwrap();
-            let noise = q["stderr"][c].as_f64().unwrap();
-            assert!(noise < 2e-3 * r, "{name}: reference noise {noise} on {r}");
-            let rel = b[c] / area / r - 1.0;
-            let bound = match name {
+    for (name, rel) in against_the_reference(&reference, &room, &s.radiosity) {
+        for r in rel {
+            let bound = match name.as_str() {
                 n if n.contains("block side") => continue,
                 n if n.starts_with("floor") => 0.015,
                 _ => 0.04,
             };
-            assert!(
-                rel.abs() < bound,
-                "{name} channel {c}: {:+.2} %",
-                100.0 * rel
-            );
+            assert!(r.abs() < bound, "{name}: {:+.2} %", 100.0 * r);
+        }
+    }
+}
+
+/// Each quad's area-weighted mean radiosity against the path-traced reference's, per channel:
+/// (quad name, relative error of R, G, B). Checks the reference's noise (under 0.2 %) too.
+fn against_the_reference(
+    reference: &serde_json::Value,
+    room: &luz::radiosity::Room,
+    radiosity: &[[f64; 3]],
+) -> Vec<(String, [f64; 3])> {
+    let quads = reference["quads"].as_array().unwrap();
+    assert_eq!(quads.len(), room.quad_names.len());
+    quads
+        .iter()
+        .enumerate()
+        .map(|(qi, q)| {
+            let (mut area, mut b) = (0.0, [0.0; 3]);
+            for (p, bp) in room.patches.iter().zip(radiosity) {
+                if p.quad == qi {
+                    area += p.area;
+                    for c in 0..3 {
+                        b[c] += p.area * bp[c];
+                    }
+                }
+            }
+            let name = q["name"].as_str().unwrap().to_string();
+            let rel = [0, 1, 2].map(|c| {
+                let r = q["B"][c].as_f64().unwrap();
+                let noise = q["stderr"][c].as_f64().unwrap();
+                assert!(noise < 2e-3 * r, "{name}: reference noise {noise} on {r}");
+                b[c] / area / r - 1.0
+            });
+            (name, rel)
+        })
+        .collect()
+}
+
+/// Adaptive subdivision on the Cornell box: from the default solution (304 patches, the
+/// exact method), the quads whose neighbouring patches differ most, by flux, are cut finer
+/// within 640 patches — the floor (the blocks' shadows and footprints) into 16 × 16, the back
+/// and red walls into 8 × 8 — and solved again. Against the path tracer every room surface is then
+/// within 1.5 % (measured 1.1 %; 3.8 % before) and the blocks' sides within 6 % (5.0 %; 21 %
+/// before), where a uniform subdivision of 12 (2,736 patches) leaves them 7 % off.
+#[test]
+fn adaptive_subdivision_brings_the_cornell_box_to_the_reference() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/exercises/rooms");
+    let reference: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(format!("{dir}/cornell-reference.json")).unwrap(),
+    )
+    .unwrap();
+    let spec =
+        RoomSpec::from_json(&std::fs::read_to_string(format!("{dir}/cornell-box.json")).unwrap())
+            .unwrap();
+    let solve = |room: &luz::radiosity::Room| {
+        let f = room
+            .form_factors(room.accurate_method(4, 64).unwrap())
+            .unwrap();
+        room.solve(&f, Solver::GaussSeidel, &SolveOptions::default())
+            .unwrap()
+            .radiosity
+    };
+    let coarse = spec.build().unwrap();
+    let plan = coarse.adaptive_subdivisions(&solve(&coarse), 640);
+    assert_eq!(
+        &plan[..3],
+        &[16, 4, 4],
+        "floor, ceiling front, ceiling back: {plan:?}"
+    );
+    let fine = spec.subdivided(&plan).unwrap().build().unwrap();
+    assert!(fine.patches.len() <= 640);
+    for (name, rel) in against_the_reference(&reference, &fine, &solve(&fine)) {
+        let bound = if name.contains("block side") {
+            0.06
+        } else {
+            0.015
+        };
+        for r in rel {
+            assert!(r.abs() < bound, "{name}: {:+.2} %", 100.0 * r);
         }
     }
 }

@@ -38,6 +38,22 @@ pub struct Args {
     pub lang: Lang,
     /// The memory the form-factor matrix may take, in GiB (default: 80 % of what is available).
     pub max_memory_gib: Option<f64>,
+    /// Adaptive subdivision up to this many patches (`--adaptive`).
+    pub adaptive: Option<usize>,
+}
+
+/// What adaptive subdivision did.
+#[derive(Serialize)]
+struct AdaptiveOut {
+    /// The most patches it could use.
+    budget: usize,
+    /// The patches of the first solution.
+    patches_before: usize,
+    /// Each quad's subdivision after it.
+    subdivisions: Vec<usize>,
+    /// Each quad's subdivision before it (not in the JSON: the room file has them).
+    #[serde(skip)]
+    before: Vec<usize>,
 }
 
 #[derive(Serialize)]
@@ -61,6 +77,9 @@ struct ChannelOut<'a> {
 #[derive(Serialize)]
 struct Out<'a> {
     room: &'a str,
+    /// The quads' names (for the text).
+    #[serde(skip)]
+    quad_names: &'a [String],
     patches: Vec<PatchOut<'a>>,
     form_factors: FormFactorMethod,
     /// Whether luz chose the method for the room (`--form-factors auto`).
@@ -71,13 +90,15 @@ struct Out<'a> {
     channels: Vec<ChannelOut<'a>>,
     seconds_form_factors: f64,
     seconds_solve: f64,
+    adaptive: Option<AdaptiveOut>,
     image: Option<String>,
     /// The render's exposure (the automatic one unless `--exposure` set it).
     exposure: Option<f64>,
 }
 
-/// Reads the room file; every failure names the file.
-pub fn load(path: &std::path::Path, subdivision: Option<usize>) -> Result<Room, Failure> {
+/// Reads the room file as it describes the room, with `--subdivision`'s override; every
+/// failure names the file.
+fn load_spec(path: &std::path::Path, subdivision: Option<usize>) -> Result<RoomSpec, Failure> {
     let text = super::read_input(
         ("room file", "o arquivo da sala"),
         path,
@@ -90,7 +111,7 @@ pub fn load(path: &std::path::Path, subdivision: Option<usize>) -> Result<Room, 
             q.subdivision = None;
         }
     }
-    spec.build().map_err(|e| Failure::in_file(path, e))
+    Ok(spec)
 }
 
 /// The memory luz may give the form-factor matrix by default: 80 % of what the system reports
@@ -125,12 +146,12 @@ fn check_matrix_memory(patches: usize, max_gib: Option<f64>) -> Result<(), Failu
         match l {
             Lang::En => format!(
                 "{patches} patches need a {patches} × {patches} form-factor matrix of {need} GiB, \
-                 over the limit of {limit} GiB: lower --subdivision, or raise the limit with \
+                 over the limit of {limit} GiB: lower --subdivision or --adaptive, or raise the limit with \
                  --max-memory GIB if the machine has the memory"
             ),
             Lang::Pt => format!(
                 "{patches} retalhos precisam de uma matriz de fatores de forma {patches} × {patches} \
-                 de {need} GiB, acima do limite de {limit} GiB: reduza --subdivision, ou aumente o \
+                 de {need} GiB, acima do limite de {limit} GiB: reduza --subdivision ou --adaptive, ou aumente o \
                  limite com --max-memory GIB se a máquina tiver a memória"
             ),
         }
@@ -145,7 +166,8 @@ pub fn run(a: &Args) -> Result<String, Failure> {
         .as_deref()
         .map(|p| OutputFile::check_or_stdout("-o", p))
         .transpose()?;
-    let room = load(&a.room, a.subdivision)?;
+    let spec = load_spec(&a.room, a.subdivision)?;
+    let mut room = spec.build().map_err(|e| Failure::in_file(&a.room, e))?;
     let opts = SolveOptions {
         tolerance: a.tolerance,
         max_iterations: a.max_iterations,
@@ -172,19 +194,56 @@ pub fn run(a: &Args) -> Result<String, Failure> {
         }
         None => None,
     };
-    check_matrix_memory(room.patches.len(), a.max_memory_gib)?;
-    let (method, chosen) = match a.method {
-        MethodChoice::Auto { order, resolution } => {
-            (room.accurate_method(order, resolution)?, true)
-        }
-        MethodChoice::Given(m) => (m, false),
+    if let Some(budget) = a.adaptive
+        && budget < room.patches.len()
+    {
+        let n = room.patches.len();
+        return Err(Failure::by(move |l| match l {
+            Lang::En => format!("--adaptive = {budget}: expected at least the room's {n} patches"),
+            Lang::Pt => {
+                format!("--adaptive = {budget}: esperado no mínimo os {n} retalhos da sala")
+            }
+        }));
+    }
+    check_matrix_memory(
+        a.adaptive.unwrap_or(0).max(room.patches.len()),
+        a.max_memory_gib,
+    )?;
+    let solve = |room: &Room| -> Result<_, Failure> {
+        let (method, chosen) = match a.method {
+            MethodChoice::Auto { order, resolution } => {
+                (room.accurate_method(order, resolution)?, true)
+            }
+            MethodChoice::Given(m) => (m, false),
+        };
+        let t0 = Instant::now();
+        let f = room.form_factors(method)?;
+        let t_ff = t0.elapsed().as_secs_f64();
+        let t1 = Instant::now();
+        let sol = room.solve(&f, a.solver, &opts)?;
+        Ok((method, chosen, sol, t_ff, t1.elapsed().as_secs_f64()))
     };
-    let t0 = Instant::now();
-    let f = room.form_factors(method)?;
-    let t_ff = t0.elapsed().as_secs_f64();
-    let t1 = Instant::now();
-    let sol = room.solve(&f, a.solver, &opts)?;
-    let t_solve = t1.elapsed().as_secs_f64();
+    let (mut method, mut chosen, mut sol, mut t_ff, mut t_solve) = solve(&room)?;
+    let mut adaptive = None;
+    if let Some(budget) = a.adaptive {
+        // Cut finer where neighbouring patches differ, and solve again (the times add up).
+        let subdivisions = room.adaptive_subdivisions(&sol.radiosity, budget);
+        let patches_before = room.patches.len();
+        let before = room.quad_subdivisions();
+        let refined = spec.subdivided(&subdivisions)?;
+        if subdivisions != room.quad_subdivisions() {
+            room = refined.build()?;
+            let (m, c, s, f, t) = solve(&room)?;
+            (method, chosen, sol) = (m, c, s);
+            (t_ff, t_solve) = (t_ff + f, t_solve + t);
+        }
+        adaptive = Some(AdaptiveOut {
+            budget,
+            patches_before,
+            subdivisions,
+            before,
+        });
+    }
     let (mut image_path, mut image_exposure) = (None, None);
     let to_stderr = output.as_ref().is_some_and(OutputFile::is_stdout);
     if let (Some(output), Some(image_format), Some(camera)) = (output, image_format, camera) {
@@ -211,6 +270,7 @@ pub fn run(a: &Args) -> Result<String, Failure> {
         .collect();
     let out = Out {
         room: &room.name,
+        quad_names: &room.quad_names,
         patches: room
             .patches
             .iter()
@@ -232,6 +292,7 @@ pub fn run(a: &Args) -> Result<String, Failure> {
         channels,
         seconds_form_factors: t_ff,
         seconds_solve: t_solve,
+        adaptive,
         image: image_path,
         exposure: image_exposure,
     };
@@ -316,6 +377,32 @@ fn text(o: &Out, l: Lang) -> String {
         ),
         _ => method,
     };
+    if let Some(ad) = &o.adaptive {
+        let refined: Vec<String> = ad
+            .subdivisions
+            .iter()
+            .zip(o.quad_names)
+            .zip(&ad.before)
+            .filter(|((s, _), b)| *s != *b)
+            .map(|((s, name), _)| format!("{name} {s} × {s}"))
+            .collect();
+        let refined = if refined.is_empty() {
+            pick("none", "nenhum").to_string()
+        } else {
+            refined.join(", ")
+        };
+        let _ = writeln!(
+            s,
+            "{}: {} → {} {} ({} {}); {}: {refined}",
+            pick("adaptive subdivision", "subdivisão adaptativa"),
+            ad.patches_before,
+            o.patches.len(),
+            pick("patches", "retalhos"),
+            pick("at most", "no máximo"),
+            ad.budget,
+            pick("quads cut finer", "quadriláteros subdivididos")
+        );
+    }
     let _ = writeln!(
         s,
         "{}: {method} ({} s)",

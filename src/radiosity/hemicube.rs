@@ -466,12 +466,16 @@ impl Hemicube {
         }
         // The edges (a, b) and the range of t each spans, once for all rows.
         edges.clear();
-        edges.extend(proj.iter().zip(proj.iter().cycle().skip(1)).map(|(&a, &b)| Edge {
-            a,
-            b,
-            lo: a.1.min(b.1),
-            hi: a.1.max(b.1),
-        }));
+        edges.extend(
+            proj.iter()
+                .zip(proj.iter().cycle().skip(1))
+                .map(|(&a, &b)| Edge {
+                    a,
+                    b,
+                    lo: a.1.min(b.1),
+                    hi: a.1.max(b.1),
+                }),
+        );
         for r in r0..=(r1 as usize) {
             let t = t_lo + (r as f64 + 0.5) * h;
             // The span of s on this row (the polygon is convex).

@@ -23,6 +23,7 @@
 //! or emission is one number (grey) or three (RGB). Each quad is cut into `subdivision` ×
 //! `subdivision` patches (a quad may set its own).
 
+pub mod adaptive;
 pub mod form_factor;
 pub mod form_factor_matrix;
 pub mod hemicube;
@@ -407,9 +408,9 @@ impl Room {
         self.patches.iter().map(|p| p.corners.to_vec()).collect()
     }
 
-    /// Each quad's corners, as the room file gives them (the outer corners of its patches).
-    fn quad_corners(&self) -> Vec<[DVec3; 4]> {
-        let mut quads = Vec::new();
+    /// Each quad's patches: the index of its first and its s (an s × s grid, row by row).
+    pub(crate) fn quad_grids(&self) -> Vec<(usize, usize)> {
+        let mut grids = Vec::new();
         let mut start = 0;
         while start < self.patches.len() {
             let qi = self.patches[start].quad;
@@ -417,17 +418,26 @@ impl Room {
                 .iter()
                 .take_while(|p| p.quad == qi)
                 .count();
-            let s = count.isqrt(); // an s × s grid, row by row
-            let at = |i: usize, j: usize| &self.patches[start + j * s + i].corners;
-            quads.push([
-                at(0, 0)[0],
-                at(s - 1, 0)[1],
-                at(s - 1, s - 1)[2],
-                at(0, s - 1)[3],
-            ]);
+            grids.push((start, count.isqrt()));
             start += count;
         }
-        quads
+        grids
+    }
+
+    /// Each quad's corners, as the room file gives them (the outer corners of its patches).
+    fn quad_corners(&self) -> Vec<[DVec3; 4]> {
+        self.quad_grids()
+            .into_iter()
+            .map(|(start, s)| {
+                let at = |i: usize, j: usize| &self.patches[start + j * s + i].corners;
+                [
+                    at(0, 0)[0],
+                    at(s - 1, 0)[1],
+                    at(s - 1, s - 1)[2],
+                    at(0, s - 1)[3],
+                ]
+            })
+            .collect()
     }
 
     /// Whether no patch can hide part of another from it: every quad lies on or in front of the
