@@ -434,6 +434,14 @@ fn negative_and_zero_flag_values_are_refused_naming_the_flag() {
         (vec!["--max-iterations", "0"], "--max-iterations"),
         (vec!["--exposure", "-2"], "--exposure = -2"),
         (vec!["--max-memory", "-1"], "--max-memory = -1"),
+        (vec!["--subdivision", "-3"], "'-3' for '--subdivision"),
+        (vec!["--resolution", "-64"], "'-64' for '--resolution"),
+        (vec!["--order", "-1"], "'-1' for '--order"),
+        (vec!["--width", "-5"], "'-5' for '--width"),
+        (vec!["--height", "-5"], "'-5' for '--height"),
+        (vec!["--samples", "-2"], "'-2' for '--samples"),
+        (vec!["--adaptive", "-3"], "'-3' for '--adaptive"),
+        (vec!["--adaptive", "1000000000000"], "7.45058 × 10¹⁵ GiB"),
     ] {
         let mut cmd = assert_cmd::Command::cargo_bin("luz").unwrap();
         cmd.env("LANG", "C").arg("radiosity").arg(&room).args(&args);

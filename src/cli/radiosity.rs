@@ -137,7 +137,11 @@ fn check_matrix_memory(patches: usize, max_gib: Option<f64>) -> Result<(), Failu
         return Ok(());
     }
     let gib = |b: u64| b as f64 / (1u64 << 30) as f64;
-    let (need, limit) = (gib(need), gib(limit));
+    // The need in f64: the bytes saturate at 2⁶⁴ for a count past 1.5 billion patches.
+    let (need, limit) = (
+        8.0 * (patches as f64).powi(2) / (1u64 << 30) as f64,
+        gib(limit),
+    );
     Err(Failure::by(move |l| {
         let (need, limit) = (
             l.num((need * 100.0).ceil() / 100.0),
