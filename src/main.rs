@@ -100,16 +100,16 @@ enum Command {
         #[arg(long = "form-factors", value_enum, default_value_t = FfMethod::Auto)]
         form_factors: FfMethod,
         /// Hemicube resolution (cells per side of the top face, even).
-        #[arg(long, default_value_t = 64, allow_hyphen_values = true)]
+        #[arg(long, default_value_t = 64)]
         resolution: usize,
         /// Gauss–Legendre order of the exact method (1 to 8).
-        #[arg(long, default_value_t = 4, allow_hyphen_values = true)]
+        #[arg(long, default_value_t = 4)]
         order: usize,
         /// The iterative solver.
         #[arg(long, value_enum, default_value_t = SolverArg::GaussSeidel)]
         solver: SolverArg,
         /// Override the room's subdivision (patches per side of each quad), 1 to 64.
-        #[arg(long, allow_hyphen_values = true)]
+        #[arg(long)]
         subdivision: Option<usize>,
         /// Stop when the residual is below this.
         #[arg(long, default_value_t = 1e-8, allow_hyphen_values = true)]
@@ -128,13 +128,13 @@ enum Command {
         #[arg(long, allow_hyphen_values = true)]
         exposure: Option<f64>,
         /// Render width (overrides the room's camera; at most 2^26 pixels in all).
-        #[arg(long, allow_hyphen_values = true)]
+        #[arg(long)]
         width: Option<usize>,
         /// Render height (overrides the room's camera).
-        #[arg(long, allow_hyphen_values = true)]
+        #[arg(long)]
         height: Option<usize>,
         /// Anti-aliasing: S × S samples per pixel, box-filtered (1 to 8).
-        #[arg(long, default_value_t = 3, allow_hyphen_values = true)]
+        #[arg(long, default_value_t = 3)]
         samples: usize,
         /// The memory the n × n form-factor matrix may take, in GiB (default: 80 % of the
         /// memory available); a larger room is refused before anything is allocated.
@@ -142,7 +142,7 @@ enum Command {
         max_memory: Option<f64>,
         /// Adaptive subdivision: solve, cut finer the quads whose neighbouring patches differ
         /// most (their flux jump), as long as the room stays within PATCHES, and solve again.
-        #[arg(long, value_name = "PATCHES", allow_hyphen_values = true)]
+        #[arg(long, value_name = "PATCHES")]
         adaptive: Option<usize>,
     },
     /// Render a scene with the Whitted ray tracer, or explain one pixel's ray tree.
@@ -356,11 +356,24 @@ enum Study {
     },
 }
 
+/// luz's command line, with negative numbers taken as values in every command, so that
+/// `--samples -2` is refused as an invalid value of `--samples` (naming it) and not as an
+/// unknown argument `-2`.
+fn command_line() -> clap::Command {
+    fn negatives(c: clap::Command) -> clap::Command {
+        c.allow_negative_numbers(true).mut_subcommands(negatives)
+    }
+    negatives(<Cli as clap::CommandFactory>::command())
+}
+
 fn main() -> ExitCode {
     cli::output::remove_pending_on_signal();
     let args: Vec<std::ffi::OsString> = std::env::args_os().collect();
     let message_lang = cli::error_language(&args);
-    let cli = match Cli::try_parse_from(&args) {
+    let cli = match command_line()
+        .try_get_matches_from(&args)
+        .and_then(|m| <Cli as clap::FromArgMatches>::from_arg_matches(&m))
+    {
         Ok(cli) => cli,
         Err(e) => {
             // Help and version go to stdout with exit 0; usage errors to stderr with exit 2.

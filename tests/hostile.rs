@@ -310,3 +310,46 @@ fn a_hostile_corpus_never_panics_and_every_refusal_is_clean() {
         broken.join("\n")
     );
 }
+
+/// A negative number given to a whole-number flag of any command is refused as that flag's
+/// invalid value, naming it (exit 2, nothing on stdout) — not as an unknown argument `-3`,
+/// which is what the parser said before negative numbers were taken as values.
+#[test]
+fn a_negative_whole_number_names_its_flag() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let scene = format!("{root}/exercises/scenes/four-spheres.json");
+    let room = format!("{root}/exercises/rooms/unit-cube.json");
+    let out = std::env::temp_dir().join("luz-negative-flag.ppm");
+    let out = out.to_str().unwrap();
+    for (args, flag) in [
+        (
+            vec!["trace", &scene, "-o", out, "--samples", "-2"],
+            "--samples",
+        ),
+        (
+            vec!["trace", &scene, "-o", out, "--threads", "-1"],
+            "--threads",
+        ),
+        (vec!["quiz", "--seed", "-1", "--variants", "2"], "--seed"),
+        (
+            vec!["quiz", "--seed", "1", "--variants", "-3"],
+            "--variants",
+        ),
+        (
+            vec!["radiosity", &room, "--subdivision", "-3"],
+            "--subdivision",
+        ),
+        (vec!["radiosity", &room, "--adaptive", "-3"], "--adaptive"),
+    ] {
+        let o = luz().env("LANG", "C").args(&args).output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(o.stdout.is_empty(), "{args:?}");
+        let value = args[args.iter().position(|a| *a == flag).unwrap() + 1];
+        assert!(
+            err.contains(&format!("invalid value '{value}' for '{flag}")),
+            "{args:?}: {err}"
+        );
+        assert!(!Path::new(out).exists(), "{args:?} wrote {out}");
+    }
+}
