@@ -120,6 +120,10 @@ pub(crate) const PHRASES: &[(&str, &str)] = &[
         "um ângulo de incidência em [0°, 90°]",
     ),
     (
+        "one subdivision per quad of the room",
+        "uma subdivisão por quadrilátero da sala",
+    ),
+    (
         "an even number of cells per face, 2 to 4096",
         "um número par de células por face, de 2 a 4096",
     ),
