@@ -613,14 +613,7 @@ fn parallel_rectangles_small_against_their_distance() {
 /// chapter for the finer settings).
 #[test]
 fn cornell_box_against_the_path_traced_reference() {
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/exercises/rooms");
-    let reference: serde_json::Value = serde_json::from_str(
-        &std::fs::read_to_string(format!("{dir}/cornell-reference.json")).unwrap(),
-    )
-    .unwrap();
-    let spec =
-        RoomSpec::from_json(&std::fs::read_to_string(format!("{dir}/cornell-box.json")).unwrap())
-            .unwrap();
+    let (reference, spec) = cornell_box_and_reference();
     assert_eq!(reference["subdivision"], spec.subdivision);
     let room = spec.build().unwrap();
     let method = room.accurate_method(4, 64).unwrap();
@@ -639,6 +632,16 @@ fn cornell_box_against_the_path_traced_reference() {
             assert!(r.abs() < bound, "{name}: {:+.2} %", 100.0 * r);
         }
     }
+}
+
+/// The shipped Cornell box and its path-traced reference (`exercises/rooms/`).
+fn cornell_box_and_reference() -> (serde_json::Value, RoomSpec) {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/exercises/rooms");
+    let read = |name: &str| std::fs::read_to_string(format!("{dir}/{name}")).unwrap();
+    (
+        serde_json::from_str(&read("cornell-reference.json")).unwrap(),
+        RoomSpec::from_json(&read("cornell-box.json")).unwrap(),
+    )
 }
 
 /// Each quad's area-weighted mean radiosity against the path-traced reference's, per channel:
@@ -683,14 +686,7 @@ fn against_the_reference(
 /// before), where a uniform subdivision of 12 (2,736 patches) leaves them 7 % off.
 #[test]
 fn adaptive_subdivision_brings_the_cornell_box_to_the_reference() {
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/exercises/rooms");
-    let reference: serde_json::Value = serde_json::from_str(
-        &std::fs::read_to_string(format!("{dir}/cornell-reference.json")).unwrap(),
-    )
-    .unwrap();
-    let spec =
-        RoomSpec::from_json(&std::fs::read_to_string(format!("{dir}/cornell-box.json")).unwrap())
-            .unwrap();
+    let (reference, spec) = cornell_box_and_reference();
     let solve = |room: &luz::radiosity::Room| {
         let f = room
             .form_factors(room.accurate_method(4, 64).unwrap())
