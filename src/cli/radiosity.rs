@@ -150,13 +150,13 @@ fn check_matrix_memory(patches: usize, max_gib: Option<f64>) -> Result<(), Failu
         match l {
             Lang::En => format!(
                 "{patches} patches need a {patches} × {patches} form-factor matrix of {need} GiB, \
-                 over the limit of {limit} GiB: lower --subdivision or --adaptive, or raise the limit with \
-                 --max-memory GIB if the machine has the memory"
+                 over the limit of {limit} GiB: lower --subdivision or --adaptive, or raise the \
+                 limit with --max-memory GIB if the machine has the memory"
             ),
             Lang::Pt => format!(
                 "{patches} retalhos precisam de uma matriz de fatores de forma {patches} × {patches} \
-                 de {need} GiB, acima do limite de {limit} GiB: reduza --subdivision ou --adaptive, ou aumente o \
-                 limite com --max-memory GIB se a máquina tiver a memória"
+                 de {need} GiB, acima do limite de {limit} GiB: reduza --subdivision ou \
+                 --adaptive, ou aumente o limite com --max-memory GIB se a máquina tiver a memória"
             ),
         }
     }))
@@ -234,9 +234,8 @@ pub fn run(a: &Args) -> Result<String, Failure> {
         let subdivisions = room.adaptive_subdivisions(&sol.radiosity, budget);
         let patches_before = room.patches.len();
         let before = room.quad_subdivisions();
-        let refined = spec.subdivided(&subdivisions)?;
-        if subdivisions != room.quad_subdivisions() {
-            room = refined.build()?;
+        if subdivisions != before {
+            room = spec.subdivided(&subdivisions)?.build()?;
             let (m, c, s, f, t) = solve(&room)?;
             (method, chosen, sol) = (m, c, s);
             (t_ff, t_solve) = (t_ff + f, t_solve + t);
