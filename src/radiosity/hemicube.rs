@@ -56,8 +56,6 @@ struct Scratch {
     clipped: Vec<DVec3>,
     proj: Vec<(f64, f64)>,
     edges: Vec<Edge>,
-    /// The depths λ of one row's span, computed before they are compared.
-    lambda: Vec<f64>,
 }
 
 /// An edge of a projected polygon, from a to b in (s, t), and the range of t it spans.
@@ -406,7 +404,6 @@ impl Hemicube {
             clipped,
             proj,
             edges,
-            lambda,
         } = scratch;
         local.clear();
         local.extend(frame.iter().map(|&f| face.local(f)));
@@ -502,25 +499,21 @@ impl Hemicube {
             if c1 < 0.0 {
                 continue;
             }
-            // Along the cell's ray X = λ (s, t, 1), the plane is at λ = k / (m·(s, t, 1)); first
-            // every λ of the span (no branches: the compiler's vector code), then the depth
-            // test. k ≠ 0 (above), so where m·(s, t, 1) = 0 the ray is parallel to the plane
-            // and λ = ±∞ passes no test.
+            // Along the cell's ray X = λ (s, t, 1), the plane is at λ = k / (m·(s, t, 1)). k ≠ 0
+            // (above), so where m·(s, t, 1) = 0 the ray is parallel to the plane and λ = ±∞
+            // passes no test.
             let c1 = c1 as usize;
             if c0 > c1 {
                 continue; // no cell centre in the span
             }
-            lambda.clear();
-            lambda.extend(
-                self.centres[c0..=c1]
-                    .iter()
-                    .map(|&s| k / (m.x * s + m.y * t + m.z)),
-            );
             let row = r * n;
+            let mt = m.y * t; // m·(s, t, 1) summed in the order (m.x s + m.y t) + m.z
             let cells = depth[row + c0..=row + c1]
                 .iter_mut()
-                .zip(&mut item[row + c0..=row + c1]);
-            for ((d, it), &l) in cells.zip(lambda.iter()) {
+                .zip(&mut item[row + c0..=row + c1])
+                .zip(&self.centres[c0..=c1]);
+            for ((d, it), &s) in cells {
+                let l = k / (m.x * s + mt + m.z);
                 if l > 0.0 && l < *d {
                     *d = l;
                     *it = id;
