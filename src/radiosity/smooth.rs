@@ -61,11 +61,26 @@ impl Smoothing {
             vs.dedup();
             rim[q] = vs;
         }
+        // Each quad's bounding box, widened by the tolerance: quads whose boxes do not meet
+        // share no vertex (a floor of many tiles compares each tile with its neighbours only).
+        let boxes: Vec<(DVec3, DVec3)> = rim
+            .iter()
+            .map(|vs| {
+                vs.iter().fold(
+                    (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)),
+                    |(lo, hi), &v| (lo.min(room.vertices[v]), hi.max(room.vertices[v])),
+                )
+            })
+            .map(|(lo, hi)| (lo - DVec3::splat(tol), hi + DVec3::splat(tol)))
+            .collect();
+        let meet = |a: usize, b: usize| {
+            boxes[a].0.cmple(boxes[b].1).all() && boxes[b].0.cmple(boxes[a].1).all()
+        };
         // Points inside each patch's edges: (k, s along the edge, vertex).
         let mut inside: HashMap<usize, Vec<(usize, f64, usize)>> = HashMap::new();
         for qa in 0..quads {
             for qb in 0..quads {
-                if qa == qb || surfaces[qa] != surfaces[qb] {
+                if qa == qb || surfaces[qa] != surfaces[qb] || !meet(qa, qb) {
                     continue;
                 }
                 for &w in &rim[qa] {
