@@ -1001,7 +1001,7 @@ fn coplanar_quads_meet_without_a_seam() {
 }
 
 /// A surface is one material: a lamp set into a ceiling (coplanar, another emission) keeps its
-/// edge, and so does a quad of another reflectance.
+/// edge, and so does a coplanar quad of another reflectance on the ceiling's other side.
 #[test]
 fn a_lamp_in_a_ceiling_keeps_its_edge() {
     use luz::radiosity::RoomSpec;
@@ -1009,16 +1009,15 @@ fn a_lamp_in_a_ceiling_keeps_its_edge() {
         r#"{ "subdivision": 1, "quads": [
           { "corners": [[0,0,0],[1,0,0],[1,1,0],[0,1,0]], "reflectance": 0.5 },
           { "corners": [[1,0,0],[2,0,0],[2,1,0],[1,1,0]], "reflectance": 0.5, "emission": 1 },
-          { "corners": [[2,0,0],[3,0,0],[3,1,0],[2,1,0]], "reflectance": 0.7 } ] }"#,
+          { "corners": [[-1,0,0],[0,0,0],[0,1,0],[-1,1,0]], "reflectance": 0.7 } ] }"#,
     )
     .unwrap();
     let v = spec
         .build()
         .unwrap()
         .vertex_radiosity(&[[1.0; 3], [5.0; 3], [2.0; 3]]);
-    // Vertex 1 (quad 0 at x = 1), 4 (quad 1 at x = 1), 5 (quad 1 at x = 2), 8 (quad 2 at x = 2).
-    assert_eq!(
-        (v[1], v[4], v[5], v[8]),
-        ([1.0; 3], [5.0; 3], [5.0; 3], [2.0; 3])
-    );
+    // At x = 1: vertex 1 (the ceiling) and 4 (the lamp); at x = 0: vertex 0 (the ceiling) and 9
+    // (the other reflectance).
+    assert_eq!((v[1], v[4]), ([1.0; 3], [5.0; 3]));
+    assert_eq!((v[0], v[9]), ([1.0; 3], [2.0; 3]));
 }

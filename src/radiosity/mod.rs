@@ -723,7 +723,8 @@ impl Room {
     /// Renders the room from `camera` with Gouraud shading of the vertex radiosities: each
     /// patch is split into two triangles (a fan from its centre through the other quads'
     /// vertices on its edges, where a coplanar quad of the same material meets it at a
-    /// T-junction), projected, clipped at the near plane, and filled with a depth buffer; inside a triangle the colour is [`crate::shading::gouraud`] of the
+    /// T-junction), projected, clipped at the near plane, and filled with a depth buffer;
+    /// inside a triangle the colour is [`crate::shading::gouraud`] of the
     /// perspective-correct barycentric weights. Linear values (tone-map with
     /// [`Image::to_rgb8`]).
     ///
@@ -771,13 +772,19 @@ impl Room {
                     }
                 }
                 Some(ring) => {
-                    // Other quads' vertices on its edges: a fan from the centre through all.
-                    let (centre, value) =
-                        smooth::fan_centre(&p.corners, p.vertices.map(|v| vertex_radiosity[v]));
+                    // Other quads' vertices on its edges: a fan from the centre through all,
+                    // the centre's value the mean of the corners' (bilinear there).
+                    let value = [0, 1, 2].map(|c| {
+                        p.vertices
+                            .iter()
+                            .map(|&v| vertex_radiosity[v][c])
+                            .sum::<f64>()
+                            / 4.0
+                    });
                     for (k, &a) in ring.iter().enumerate() {
                         let b = ring[(k + 1) % ring.len()];
                         triangle(
-                            [centre, self.vertices[a], self.vertices[b]],
+                            [p.center, self.vertices[a], self.vertices[b]],
                             [value, vertex_radiosity[a], vertex_radiosity[b]],
                         );
                     }

@@ -126,13 +126,12 @@ impl Smoothing {
 
 /// The surface each quad belongs to: the index of the first quad of its surface.
 fn surfaces(room: &Room, tol: f64) -> Vec<usize> {
-    // One representative patch per quad (patches are stored quad by quad).
-    let mut first: Vec<usize> = Vec::new();
-    for (i, p) in room.patches.iter().enumerate() {
-        if p.quad == first.len() {
-            first.push(i);
-        }
-    }
+    // Each quad's first patch gives its plane and material.
+    let first: Vec<usize> = room
+        .quad_grids()
+        .into_iter()
+        .map(|(start, _)| start)
+        .collect();
     let same = |i: usize, j: usize| {
         let (p, q) = (&room.patches[i], &room.patches[j]);
         p.normal.dot(q.normal) > 1.0 - 1e-12
@@ -145,31 +144,30 @@ fn surfaces(room: &Room, tol: f64) -> Vec<usize> {
         .collect()
 }
 
-/// Each quad's patch edges on its boundary: those no other patch of the quad shares.
+/// Each quad's patch edges on its boundary: in its s × s grid (row by row, corners wound
+/// 0 → 1 along a row), edge 0 of the first row, edge 1 of the last column, edge 2 of the last
+/// row and edge 3 of the first column.
 fn boundary_edges(room: &Room) -> Vec<Vec<BoundaryEdge>> {
-    let quads = room.patches.last().map_or(0, |p| p.quad + 1);
-    let mut count: HashMap<(usize, usize), usize> = HashMap::new();
-    for p in &room.patches {
-        for k in 0..4 {
-            let (a, b) = (p.vertices[k], p.vertices[(k + 1) % 4]);
-            *count.entry((a.min(b), a.max(b))).or_default() += 1;
-        }
-    }
-    let mut edges = vec![Vec::new(); quads];
-    for (i, p) in room.patches.iter().enumerate() {
-        for k in 0..4 {
-            let (a, b) = (p.vertices[k], p.vertices[(k + 1) % 4]);
-            if count[&(a.min(b), a.max(b))] == 1 {
-                edges[p.quad].push(BoundaryEdge { patch: i, k, a, b });
+    room.quad_grids()
+        .into_iter()
+        .map(|(start, s)| {
+            let mut edges = Vec::with_capacity(4 * s);
+            for j in 0..s {
+                for i in 0..s {
+                    let patch = start + j * s + i;
+                    let v = room.patches[patch].vertices;
+                    for (k, on_rim) in [j == 0, i + 1 == s, j + 1 == s, i == 0]
+                        .into_iter()
+                        .enumerate()
+                    {
+                        if on_rim {
+                            let (a, b) = (v[k], v[(k + 1) % 4]);
+                            edges.push(BoundaryEdge { patch, k, a, b });
+                        }
+                    }
+                }
             }
-        }
-    }
-    edges
-}
-
-/// The centre of a patch's fan: the mean of its corners, and the mean of their values.
-pub(crate) fn fan_centre(corners: &[DVec3; 4], values: [[f64; 3]; 4]) -> (DVec3, [f64; 3]) {
-    let centre = corners.iter().copied().sum::<DVec3>() / 4.0;
-    let value = [0, 1, 2].map(|c| values.iter().map(|v| v[c]).sum::<f64>() / 4.0);
-    (centre, value)
+            edges
+        })
+        .collect()
 }
