@@ -136,11 +136,10 @@ fn check_matrix_memory(patches: usize, max_gib: Option<f64>) -> Result<(), Failu
     if need <= limit {
         return Ok(());
     }
-    let gib = |b: u64| b as f64 / (1u64 << 30) as f64;
     // The need in f64: the bytes saturate at 2⁶⁴ for a count past 1.5 billion patches.
     let (need, limit) = (
-        8.0 * (patches as f64).powi(2) / (1u64 << 30) as f64,
-        gib(limit),
+        luz::radiosity::form_factor_matrix::FormFactors::gib_for(patches),
+        limit as f64 / (1u64 << 30) as f64,
     );
     Err(Failure::by(move |l| {
         let (need, limit) = (

@@ -13,7 +13,7 @@
 //! of one patch has no neighbours within it and is never refined.
 //!
 //! On the Cornell box (304 patches, exact form factors), a budget of 700 cuts the floor into
-//! 16 × 16 patches and the three walls into 8 × 8: every room surface within 1.2 % of the path
+//! 16 × 16 patches and the three walls into 8 × 8: every room surface within 1.1 % of the path
 //! tracer and the blocks' sides within 4.9 %, against 3.8 % and 21 % before, in less time than
 //! a uniform subdivision of 8 (1.8 % and 13 %, 1,216 patches).
 

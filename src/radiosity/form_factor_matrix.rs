@@ -137,6 +137,19 @@ impl FormFactors {
         (n as u64).saturating_mul(n as u64).saturating_mul(8)
     }
 
+    /// The GiB an n × n matrix takes, 8 n² / 2³⁰, in f64: unlike [`FormFactors::bytes_for`]
+    /// it does not saturate, so a message can say how much an absurd room would need.
+    ///
+    /// ```
+    /// use luz::radiosity::form_factor_matrix::FormFactors;
+    /// assert_eq!(FormFactors::gib_for(1 << 15), 8.0); // 2³⁰ entries of 8 bytes
+    /// assert!(FormFactors::gib_for(1 << 40) > 1e15); // 2⁸³ bytes, past u64
+    /// ```
+    #[must_use]
+    pub fn gib_for(n: usize) -> f64 {
+        8.0 * (n as f64).powi(2) / (1u64 << 30) as f64
+    }
+
     /// Σ_j F_ij: 1 for a patch in a closed room, less in an open one.
     ///
     /// ```
