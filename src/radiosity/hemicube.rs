@@ -67,8 +67,9 @@ struct Edge {
     hi: f64,
 }
 
-/// The item buffer's mark for a cell that sees nothing, or the back of a polygon.
-const NO_RECEIVER: usize = usize::MAX;
+/// The item buffer's mark for a cell that sees nothing, or the back of a polygon (the buffer
+/// holds polygon numbers as u32: 4 bytes a cell, not 8).
+const NO_RECEIVER: u32 = u32::MAX;
 
 /// ΔF of a top-face cell centred at (x, y, 1) with area ΔA: ΔA / (π (x² + y² + 1)²).
 ///
@@ -289,7 +290,7 @@ impl Hemicube {
     /// convex planar `polygons`, with occlusion: each cell goes to the nearest polygon through
     /// it, and to none if that polygon shows its back to `center` ([`faces`]). `skip` names a
     /// polygon to ignore (the patch itself). Returns one value per polygon. Errors: a zero
-    /// normal.
+    /// normal, or 2³² − 1 polygons or more (the item buffer numbers them in 32 bits).
     ///
     /// ```
     /// use luz::radiosity::hemicube::Hemicube;
@@ -313,16 +314,24 @@ impl Hemicube {
         skip: Option<usize>,
     ) -> Result<Vec<f64>> {
         let w = unit("normal", normal)?;
+        // The item buffer holds polygon numbers in 32 bits (half the memory of usize).
+        if polygons.len() >= NO_RECEIVER as usize {
+            return Err(Error::Domain {
+                name: "polygons",
+                value: polygons.len() as f64,
+                expected: "fewer than 2³² − 1 polygons",
+            });
+        }
         let (u, v) = w.any_orthonormal_pair();
         let n = self.n;
         let mut result = vec![0.0; polygons.len()];
         let mut depth = vec![f64::INFINITY; n * n];
         let mut item = vec![NO_RECEIVER; n * n];
         // What each polygon writes into the item buffer: itself, or nothing if seen from behind.
-        let marks: Vec<usize> = (0..polygons.len())
+        let marks: Vec<u32> = (0..polygons.len())
             .map(|id| {
                 if faces(&polygons[id], center) {
-                    id
+                    id as u32
                 } else {
                     NO_RECEIVER
                 }
@@ -374,11 +383,11 @@ impl Hemicube {
                 if id == NO_RECEIVER {
                     continue;
                 }
-                let mut sum = result[id] + delta;
+                let mut sum = result[id as usize] + delta;
                 while let Some((_, &d)) = cells.next_if(|&(&next, _)| next == id) {
                     sum += d;
                 }
-                result[id] = sum;
+                result[id as usize] = sum;
             }
         }
         Ok(result)
@@ -391,11 +400,11 @@ impl Hemicube {
         &self,
         face: &Face,
         frame: &[DVec3],
-        id: usize,
+        id: u32,
         rows: usize,
         scratch: &mut Scratch,
         depth: &mut [f64],
-        item: &mut [usize],
+        item: &mut [u32],
     ) {
         let n = self.n;
         // Local coordinates (s·z, t·z, z) of the vertices.

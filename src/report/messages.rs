@@ -119,6 +119,7 @@ pub(crate) const PHRASES: &[(&str, &str)] = &[
         "an angle of incidence in [0°, 90°]",
         "um ângulo de incidência em [0°, 90°]",
     ),
+    ("fewer than 2³² − 1 polygons", "menos de 2³² − 1 polígonos"),
     (
         "one subdivision per quad of the room",
         "uma subdivisão por quadrilátero da sala",
