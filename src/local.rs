@@ -517,9 +517,11 @@ fn terms(
 }
 
 /// xⁿ for the specular factor: by repeated squaring when n is a whole number (the usual case,
-/// and several times faster than `powf`), else `powf`.
+/// and several times faster than `powf`), else `powf`. "Whole" is tested by converting to i32
+/// and back, not by `fract`, which the baseline x86-64 target makes a library call (SSE2 has no
+/// rounding instruction) once per light sample.
 fn specular_power(x: f64, n: f64) -> f64 {
-    if n.fract() == 0.0 && n <= i32::MAX as f64 {
+    if n <= i32::MAX as f64 && f64::from(n as i32) == n {
         x.powi(n as i32)
     } else {
         x.powf(n)
