@@ -349,44 +349,66 @@ pub fn gauss_seidel_channels(
     let mut b: Vec<Vec<f64>> = e[..k].iter().map(|x| x.to_vec()).collect();
     let mut residuals: Vec<Vec<f64>> = vec![Vec::new(); k];
     let mut done: Vec<Option<Solution>> = vec![None; k];
-    for it in 1..=opts.max_iterations {
+    // A sweep's row i needs Σ_{j<i} F_ij B_j of this sweep's values, which is sequential, and
+    // Σ_{j≥i} F_ij B_j of the last sweep's, which is not: `upper` holds the latter for every
+    // row and channel (row-major, k per row), computed for all rows in parallel in the same
+    // pass over F that gives the last sweep's residual. The sequential part reads half of F.
+    let mut upper = vec![0.0; n * k];
+    let mut it = 0;
+    loop {
         let active: Vec<usize> = (0..k).filter(|&c| done[c].is_none()).collect();
         if active.is_empty() {
             break;
         }
-        for i in 0..n {
-            let row = f.row(i);
-            for &c in &active {
-                b[c][i] = e[c][i] + rho[c][i] * gather(row, &b[c]);
-            }
-        }
-        // The residuals of the active channels, in one parallel pass over the rows.
-        let r: Vec<f64> = (0..n)
-            .into_par_iter()
-            .map(|i| {
-                let row = f.row(i);
-                active
-                    .iter()
-                    .map(|&c| (e[c][i] + rho[c][i] * gather(row, &b[c]) - b[c][i]).abs())
-                    .collect::<Vec<f64>>()
-            })
+        // One parallel pass: each active channel's residual of its current B (after sweep
+        // `it`) and its upper sums for sweep `it + 1`.
+        let r = upper
+            .par_chunks_mut(k)
+            .enumerate()
+            .fold(
+                || vec![0.0; active.len()],
+                |mut acc, (i, up)| {
+                    let row = f.row(i);
+                    for (slot, &c) in active.iter().enumerate() {
+                        let (lo, hi) =
+                            (gather(&row[..i], &b[c][..i]), gather(&row[i..], &b[c][i..]));
+                        up[c] = hi;
+                        let r = (e[c][i] + rho[c][i] * (lo + hi) - b[c][i]).abs();
+                        acc[slot] = max_or_nan(acc[slot], r);
+                    }
+                    acc
+                },
+            )
             .reduce(
                 || vec![0.0; active.len()],
                 |a, x| a.iter().zip(&x).map(|(p, q)| max_or_nan(*p, *q)).collect(),
             );
-        for (slot, &c) in active.iter().enumerate() {
-            let r = r[slot];
-            residuals[c].push(r);
-            if diverged(r, residuals[c][0]) {
-                return Err(diverged_error(it, r));
+        if it > 0 {
+            for (slot, &c) in active.iter().enumerate() {
+                let r = r[slot];
+                residuals[c].push(r);
+                if diverged(r, residuals[c][0]) {
+                    return Err(diverged_error(it, r));
+                }
+                if r < opts.tolerance {
+                    done[c] = Some(Solution {
+                        radiosity: std::mem::take(&mut b[c]),
+                        iterations: it,
+                        residuals: std::mem::take(&mut residuals[c]),
+                        converged: true,
+                    });
+                }
             }
-            if r < opts.tolerance {
-                done[c] = Some(Solution {
-                    radiosity: std::mem::take(&mut b[c]),
-                    iterations: it,
-                    residuals: std::mem::take(&mut residuals[c]),
-                    converged: true,
-                });
+        }
+        if it == opts.max_iterations {
+            break;
+        }
+        let active: Vec<usize> = (0..k).filter(|&c| done[c].is_none()).collect();
+        it += 1;
+        for i in 0..n {
+            let row = &f.row(i)[..i];
+            for &c in &active {
+                b[c][i] = e[c][i] + rho[c][i] * (gather(row, &b[c][..i]) + upper[i * k + c]);
             }
         }
     }
