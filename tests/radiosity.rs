@@ -1021,3 +1021,68 @@ fn a_lamp_in_a_ceiling_keeps_its_edge() {
     assert_eq!((v[1], v[4]), ([1.0; 3], [5.0; 3]));
     assert_eq!((v[0], v[9]), ([1.0; 3], [2.0; 3]));
 }
+
+/// The room's hemicube scans each quad once and gives each cell to the patch holding the point
+/// it sees; scanning every patch's polygon instead is the independent check. On the Cornell box
+/// (a tapered floor, occluding blocks, patches in contact) every row must sum to the same
+/// value, and an entry may differ only by the cells whose centres lie on a line between two
+/// patches. A wrong patch lookup moves whole patches' worth (0.17 in one entry, seen).
+#[test]
+fn scanning_quads_once_gives_each_patch_its_own_cells() {
+    let (_, mut spec) = cornell_box_and_reference();
+    spec.subdivision = 5;
+    let room = spec.build().unwrap();
+    let f = room
+        .form_factors(FormFactorMethod::Hemicube { resolution: 64 })
+        .unwrap();
+    let cube = Hemicube::new(64).unwrap();
+    let polygons: Vec<Vec<DVec3>> = room.patches.iter().map(|p| p.corners.to_vec()).collect();
+    let (mut worst_row, mut worst_entry) = (0.0f64, 0.0f64);
+    for (i, p) in room.patches.iter().enumerate() {
+        let by_patch = cube
+            .form_factors(p.center, p.normal, &polygons, Some(i))
+            .unwrap();
+        let row = f.row(i);
+        let (a, b): (f64, f64) = (row.iter().sum(), by_patch.iter().sum());
+        assert!((a - b).abs() < 1e-12, "row {i} sums to {a}, by patch {b}");
+        let diff: f64 = row.iter().zip(&by_patch).map(|(x, y)| (x - y).abs()).sum();
+        worst_row = worst_row.max(diff);
+        worst_entry = row
+            .iter()
+            .zip(&by_patch)
+            .fold(worst_entry, |w, (x, y)| w.max((x - y).abs()));
+    }
+    // One top-face cell at the centre holds 1/(π (N/2)²) ≈ 3.1e-4 of the hemicube; measured:
+    // 1.8e-4 in one entry, 3.5e-4 in a row (one line of cells moved between neighbours).
+    assert!(worst_entry < 1e-3, "an entry moved {worst_entry}");
+    assert!(worst_row < 2e-3, "a row moved {worst_row} in all");
+}
+
+/// A cell whose centre lies exactly on a line between two patches is shared by them. A diamond
+/// 1 above the hemicube, cut 2 × 2, has its grid lines on the top face's two diagonals, which
+/// run through cell centres; a quarter turn maps the hemicube's cells and the diamond's patches
+/// onto themselves, so the four patches must get the same form factor. Given to one side, the
+/// diagonals' cells make them differ by 8 % (0.094 against 0.102, seen).
+#[test]
+fn cells_on_a_line_between_patches_are_shared() {
+    use luz::radiosity::quad_grid::QuadGrid;
+    let diamond = [
+        DVec3::new(0.0, -1.0, 1.0),
+        DVec3::new(-1.0, 0.0, 1.0),
+        DVec3::new(0.0, 1.0, 1.0),
+        DVec3::new(1.0, 0.0, 1.0),
+    ];
+    let cube = Hemicube::new(64).unwrap();
+    let grid = QuadGrid::new(diamond, 0, 2).unwrap();
+    let f = cube
+        .grid_form_factors(DVec3::ZERO, DVec3::Z, &[grid], None)
+        .unwrap();
+    let whole = cube
+        .form_factors(DVec3::ZERO, DVec3::Z, &[diamond.to_vec()], None)
+        .unwrap()[0];
+    assert!(whole > 0.3, "the diamond faces the centre: {whole}");
+    assert!((f.iter().sum::<f64>() - whole).abs() < 1e-12);
+    for x in &f {
+        assert!((x - whole / 4.0).abs() < 1e-12 * whole, "{f:?}");
+    }
+}

@@ -17,6 +17,13 @@
 //! ones. The deltas are scaled to sum to exactly 1 (their midpoint sum is 1 + 0.542/N²), so a
 //! closed room's form factors create no energy.
 //!
+//! A room's patches are quads cut into grids, so a room is scanned quad by quad
+//! ([`Hemicube::grid_form_factors`]): each quad is scan-converted once, and each cell it wins
+//! goes to the patch that holds the point the cell sees, found by which side of the grid's
+//! lines the cell's direction is on. That is the polygons' answer (up to cells whose centres
+//! lie on a line between two patches) with one polygon set up per quad instead of per patch,
+//! and [`Hemicube::form_factors`], patch by patch, is kept as its check.
+//!
 //! **Orientation.** A polygon's front is the side its corners wind counter-clockwise from (the
 //! right-hand rule, as a room file orders a quad's corners: [`faces`]). A polygon seen from
 //! behind still occludes what is beyond it, but receives nothing: its cells count for no
@@ -24,6 +31,7 @@
 //! block's faces and gets no light, as it should; without the rule it was lit with the
 //! blocks' outer radiosity.
 
+use super::quad_grid::QuadGrid;
 use crate::error::{Error, Result, unit};
 use glam::DVec3;
 use std::f64::consts::PI;
@@ -322,63 +330,26 @@ impl Hemicube {
                 expected: "fewer than 2³² − 1 polygons",
             });
         }
-        let (u, v) = w.any_orthonormal_pair();
-        let n = self.n;
         let mut result = vec![0.0; polygons.len()];
-        let mut depth = vec![f64::INFINITY; n * n];
-        let mut item = vec![NO_RECEIVER; n * n];
         // What each polygon writes into the item buffer: itself, or nothing if seen from behind.
-        let marks: Vec<u32> = (0..polygons.len())
-            .map(|id| {
-                if faces(&polygons[id], center) {
+        let items = polygons
+            .iter()
+            .enumerate()
+            .filter(|&(id, _)| Some(id) != skip)
+            .map(|(id, poly)| {
+                let mark = if faces(poly, center) {
                     id as u32
                 } else {
                     NO_RECEIVER
-                }
-            })
-            .collect();
-        // Every corner's frame coordinates (d·u, d·v, d·w), d = corner − centre, once for all
-        // five faces. A polygon wholly below the hemicube's base (every corner at or behind the
-        // patch's plane, d·w ≤ 0) projects onto no cell of any face (rows start at t > 0):
-        // skip it once.
-        let mut frame: Vec<DVec3> = Vec::new();
-        let mut ahead: Vec<(usize, std::ops::Range<usize>)> = Vec::new();
-        for (id, poly) in polygons.iter().enumerate() {
-            if Some(id) == skip {
-                continue;
-            }
-            let start = frame.len();
-            frame.extend(poly.iter().map(|p| {
-                let d = *p - center;
-                DVec3::new(d.dot(u), d.dot(v), d.dot(w))
-            }));
-            if frame[start..].iter().any(|f| f.z > 0.0) {
-                ahead.push((id, start..frame.len()));
-            } else {
-                frame.truncate(start);
-            }
-        }
-        let mut scratch = Scratch::default();
-        for face in &CUBE_FACES {
-            let rows = if face.side { n / 2 } else { n };
-            depth[..rows * n].fill(f64::INFINITY);
-            item[..rows * n].fill(NO_RECEIVER);
-            for (id, corners) in &ahead {
-                self.rasterize(
-                    face,
-                    &frame[corners.clone()],
-                    marks[*id],
-                    rows,
-                    &mut scratch,
-                    &mut depth,
-                    &mut item,
-                );
-            }
+                };
+                (poly.as_slice(), mark)
+            });
+        self.scan_faces(center, w, items, |face, rows, _, item| {
             let deltas = if face.side { &self.side } else { &self.top };
             // Summed run by run: a run of cells of one polygon adds into a local sum in the
             // cells' order (the same additions as one by one into the result, not waiting on
             // memory for each).
-            let mut cells = item[..rows * n].iter().zip(deltas).peekable();
+            let mut cells = item[..rows * self.n].iter().zip(deltas).peekable();
             while let Some((&id, &delta)) = cells.next() {
                 if id == NO_RECEIVER {
                     continue;
@@ -389,8 +360,267 @@ impl Hemicube {
                 }
                 result[id as usize] = sum;
             }
-        }
+        });
         Ok(result)
+    }
+
+    /// [`Hemicube::form_factors`] to every patch of the quads `grids`, scan-converting each
+    /// quad once instead of each patch: a cell seen through a quad goes to the patch that holds
+    /// the point it sees, the one between whose grid lines the cell's direction is.
+    /// A cell whose centre is on a line is shared by the patches either side. `skip` names a
+    /// quad to ignore (the patch's own). Returns one value per patch, numbered as the grids
+    /// number them (patches no grid covers get 0). The same form factors as the patches'
+    /// polygons give, but for cells whose centres fall on a line between two patches (the
+    /// polygons give each to one of them): the sum over a quad is the same. Errors: a zero
+    /// normal, 2³² − 1 grids or more.
+    ///
+    /// ```
+    /// use luz::radiosity::{hemicube::Hemicube, quad_grid::QuadGrid};
+    /// use glam::DVec3;
+    /// // The unit square 1 above, facing down, cut 4 × 4: the patches share its form factor.
+    /// let sq = [DVec3::new(-0.5, -0.5, 1.0), DVec3::new(-0.5, 0.5, 1.0),
+    ///           DVec3::new(0.5, 0.5, 1.0), DVec3::new(0.5, -0.5, 1.0)];
+    /// let cube = Hemicube::new(128)?;
+    /// let f = cube.grid_form_factors(DVec3::ZERO, DVec3::Z, &[QuadGrid::new(sq, 0, 4)?], None)?;
+    /// let whole = cube.form_factors(DVec3::ZERO, DVec3::Z, &[sq.to_vec()], None)?[0];
+    /// assert_eq!(f.len(), 16);
+    /// assert!((f.iter().sum::<f64>() - whole).abs() < 1e-15);
+    /// assert!((f[5] - f[10]).abs() < 1e-15); // the four central patches alike
+    /// # Ok::<(), luz::Error>(())
+    /// ```
+    pub fn grid_form_factors(
+        &self,
+        center: DVec3,
+        normal: DVec3,
+        grids: &[QuadGrid],
+        skip: Option<usize>,
+    ) -> Result<Vec<f64>> {
+        let w = unit("normal", normal)?;
+        if grids.len() >= NO_RECEIVER as usize {
+            return Err(Error::Domain {
+                name: "grids",
+                value: grids.len() as f64,
+                expected: "fewer than 2³² − 1 quads",
+            });
+        }
+        let patches = grids.iter().map(|g| g.patches().end).max().unwrap_or(0);
+        let mut result = vec![0.0; patches];
+        let (u, v) = w.any_orthonormal_pair();
+        // Each quad's corners in frame coordinates (d·u, d·v, d·w), d = corner − centre.
+        let frames: Vec<[DVec3; 4]> = grids
+            .iter()
+            .map(|g| {
+                g.corners().map(|p| {
+                    let d = p - center;
+                    DVec3::new(d.dot(u), d.dot(v), d.dot(w))
+                })
+            })
+            .collect();
+        let items = grids
+            .iter()
+            .enumerate()
+            .filter(|&(id, _)| Some(id) != skip)
+            .map(|(id, g)| {
+                let mark = if faces(g.corners(), center) {
+                    id as u32
+                } else {
+                    NO_RECEIVER
+                };
+                (g.corners().as_slice(), mark)
+            });
+        let n = self.n;
+        let (h, half_n) = (2.0 / n as f64, (n / 2) as f64);
+        // Per face, each quad's grid lines as seen from the centre, made on first use.
+        let mut lines = GridLines::default();
+        // Per quad, the patch (i, j) its last cell went to on this face.
+        let mut at: Vec<(usize, usize)> = Vec::new();
+        self.scan_faces(center, w, items, |face, rows, _, item| {
+            lines.clear(grids.len());
+            at.clear();
+            at.resize(grids.len(), (0, 0));
+            let deltas = if face.side { &self.side } else { &self.top };
+            let t_lo = if face.side { 0.0 } else { -1.0 };
+            for r in 0..rows {
+                let t = t_lo + (r as f64 + 0.5) * h;
+                let row = r * n..(r + 1) * n;
+                let (item, deltas) = (&item[row.clone()], &deltas[row]);
+                // The patch (i, j) of the last cell, of quad `last`; a run of another quad's
+                // cells starts where that quad's last run ended (the patch is near). Along the
+                // row the cells stay in that patch while s < `s_end` (where the row crosses one
+                // of the patch's four lines), so only a crossing costs line tests, and the
+                // cells up to it are summed in a tight loop; the sum goes to the patch when the
+                // patch changes.
+                let (mut last, mut i, mut j) = (NO_RECEIVER, 0, 0);
+                let (mut sum, mut patch) = (0.0, usize::MAX);
+                let mut ul: &[Line] = &[];
+                let mut vl: &[Line] = &[];
+                let mut c = 0;
+                while c < n {
+                    let q = item[c];
+                    if q == NO_RECEIVER {
+                        c += 1;
+                        continue;
+                    }
+                    let s = self.centres[c];
+                    let g = &grids[q as usize];
+                    if q != last {
+                        if last != NO_RECEIVER {
+                            at[last as usize] = (i, j);
+                        }
+                        (ul, vl) = lines.get(q as usize, g.side(), face, &frames[q as usize]);
+                        (last, (i, j)) = (q, at[q as usize]);
+                    }
+                    // Which side of a line the cell's direction (s, t, 1) is on.
+                    let side = |l: &Line| l.n.x * s + (l.n.y * t + l.n.z);
+                    let k = g.side();
+                    // Walk to the patch whose lines u = i/S and u = (i + 1)/S the cell is
+                    // between; `lo_u` is its side of the first (1 at the quad's edge u = 0).
+                    while i + 1 < k && side(&ul[i + 1]) >= 0.0 {
+                        i += 1;
+                    }
+                    let mut lo_u = if i > 0 { side(&ul[i]) } else { 1.0 };
+                    while lo_u < 0.0 {
+                        i -= 1;
+                        lo_u = if i > 0 { side(&ul[i]) } else { 1.0 };
+                    }
+                    while j + 1 < k && side(&vl[j + 1]) >= 0.0 {
+                        j += 1;
+                    }
+                    let mut lo_v = if j > 0 { side(&vl[j]) } else { 1.0 };
+                    while lo_v < 0.0 {
+                        j -= 1;
+                        lo_v = if j > 0 { side(&vl[j]) } else { 1.0 };
+                    }
+                    // Where the row leaves the patch: a line it must stay on the front of
+                    // (l · (s, t, 1) ≥ 0) bounds s from above if l.x < 0, one it must stay
+                    // behind if l.x > 0; each at its crossing with the row.
+                    let mut s_end = f64::INFINITY;
+                    let mut bound = |l: &Line, front: bool| {
+                        if (front && l.n.x < 0.0) || (!front && l.n.x > 0.0) {
+                            s_end = s_end.min(l.crossing(t));
+                        }
+                    };
+                    if i > 0 {
+                        bound(&ul[i], true);
+                    }
+                    if i + 1 < k {
+                        bound(&ul[i + 1], false);
+                    }
+                    if j > 0 {
+                        bound(&vl[j], true);
+                    }
+                    if j + 1 < k {
+                        bound(&vl[j + 1], false);
+                    }
+                    let first = g.patches().start;
+                    // A centre exactly on a line between patches: any line through a square's
+                    // centre halves it, so the cell is shared (a quarter each at a corner).
+                    // Given to one side, a cube's patch loses or gains a whole diagonal of its
+                    // hemicube's cells (a grid line through the patch's corner of view).
+                    let (on_u, on_v) = (lo_u == 0.0, lo_v == 0.0);
+                    if on_u || on_v {
+                        if patch != usize::MAX {
+                            result[patch] += sum;
+                        }
+                        (patch, sum) = (usize::MAX, 0.0);
+                        share_on_lines(&mut result, (first, k), (i, j), (on_u, on_v), deltas[c]);
+                        c += 1;
+                        continue;
+                    }
+                    let next = first + j * k + i;
+                    if next != patch {
+                        if patch != usize::MAX {
+                            result[patch] += sum;
+                        }
+                        (patch, sum) = (next, 0.0);
+                    }
+                    // This cell, then the cells of the same quad short of the crossing (less a
+                    // margin far below a cell's width, so that a centre on the line, whose
+                    // crossing rounds either way, is tested above): the cells up to index
+                    // `stop`, whose centres −1 + (c + ½) h lie below it.
+                    sum += deltas[c];
+                    c += 1;
+                    let stop = if s_end.is_finite() {
+                        let s_end = s_end - 1e-9 * (1.0 + s_end.abs());
+                        // The first index whose centre is at or past it: ⌈(s + 1)/h − ½⌉.
+                        let x = (s_end + 1.0) * half_n - 0.5;
+                        if x <= c as f64 {
+                            c
+                        } else if x >= n as f64 {
+                            n
+                        } else {
+                            let k = x as usize; // 0 < x < n: truncation is the floor
+                            if (k as f64) < x { k + 1 } else { k }
+                        }
+                    } else {
+                        n // no crossing: the run may go on to the row's end
+                    };
+                    let run = item[c..stop].iter().take_while(|&&x| x == q).count();
+                    sum += sum_of(&deltas[c..c + run]);
+                    c += run;
+                }
+                if patch != usize::MAX {
+                    result[patch] += sum;
+                }
+                if last != NO_RECEIVER {
+                    at[last as usize] = (i, j);
+                }
+            }
+        });
+        Ok(result)
+    }
+
+    /// The scan of one patch's hemicube: each of `items` (a convex planar polygon and the mark
+    /// it writes in the item buffer) is scan-converted onto each of the five faces with a
+    /// depth buffer; after each face, `resolve(face, rows, depth, item)` reads its buffers
+    /// (`rows` rows of N cells; `depth` holds 1/λ of the point λ (s, t, 1) seen, 0 for none).
+    fn scan_faces<'a>(
+        &self,
+        center: DVec3,
+        w: DVec3,
+        items: impl Iterator<Item = (&'a [DVec3], u32)>,
+        mut resolve: impl FnMut(&Face, usize, &[f64], &[u32]),
+    ) {
+        let (u, v) = w.any_orthonormal_pair();
+        let n = self.n;
+        let mut depth = vec![0.0; n * n];
+        let mut item = vec![NO_RECEIVER; n * n];
+        // Every corner's frame coordinates (d·u, d·v, d·w), d = corner − centre, once for all
+        // five faces. A polygon wholly below the hemicube's base (every corner at or behind the
+        // patch's plane, d·w ≤ 0) projects onto no cell of any face (rows start at t > 0):
+        // skip it once.
+        let mut frame: Vec<DVec3> = Vec::new();
+        let mut ahead: Vec<(u32, std::ops::Range<usize>)> = Vec::new();
+        for (poly, mark) in items {
+            let start = frame.len();
+            frame.extend(poly.iter().map(|p| {
+                let d = *p - center;
+                DVec3::new(d.dot(u), d.dot(v), d.dot(w))
+            }));
+            if frame[start..].iter().any(|f| f.z > 0.0) {
+                ahead.push((mark, start..frame.len()));
+            } else {
+                frame.truncate(start);
+            }
+        }
+        let mut scratch = Scratch::default();
+        for face in &CUBE_FACES {
+            let rows = if face.side { n / 2 } else { n };
+            depth[..rows * n].fill(0.0);
+            item[..rows * n].fill(NO_RECEIVER);
+            for (mark, corners) in &ahead {
+                self.rasterize(
+                    face,
+                    &frame[corners.clone()],
+                    *mark,
+                    rows,
+                    &mut scratch,
+                    &mut depth,
+                    &mut item,
+                );
+            }
+            resolve(face, rows, &depth[..rows * n], &item[..rows * n]);
+        }
     }
 
     /// Scan-converts one polygon onto one face, keeping the nearest polygon per cell and
@@ -508,28 +738,135 @@ impl Hemicube {
             if c1 < 0.0 {
                 continue;
             }
-            // Along the cell's ray X = λ (s, t, 1), the plane is at λ = k / (m·(s, t, 1)). k ≠ 0
-            // (above), so where m·(s, t, 1) = 0 the ray is parallel to the plane and λ = ±∞
-            // passes no test.
+            // Along the cell's ray X = λ (s, t, 1), the plane is at λ = k / (m·(s, t, 1)). The
+            // buffer keeps 1/λ = (m·(s, t, 1)) / k, linear in s along the row (no division per
+            // cell): the nearest polygon has the largest, and the buffer starts at 0, so only
+            // λ > 0 passes. k ≠ 0 (above); a ray parallel to the plane has 1/λ = 0.
             let c1 = c1 as usize;
             if c0 > c1 {
                 continue; // no cell centre in the span
             }
             let row = r * n;
-            let mt = m.y * t; // m·(s, t, 1) summed in the order (m.x s + m.y t) + m.z
+            let (a, b) = (m.x / k, (m.y * t + m.z) / k);
             let cells = depth[row + c0..=row + c1]
                 .iter_mut()
                 .zip(&mut item[row + c0..=row + c1])
                 .zip(&self.centres[c0..=c1]);
             for ((d, it), &s) in cells {
-                let l = k / (m.x * s + mt + m.z);
-                if l > 0.0 && l < *d {
-                    *d = l;
+                let inv = a * s + b;
+                if inv > *d {
+                    *d = inv;
                     *it = id;
                 }
             }
         }
     }
+}
+
+/// A quad's grid lines seen from a hemicube's centre, in one face's coordinates: the line
+/// u = i/S of the quad is the plane through the centre and its ends, so a cell's direction
+/// (s, t, 1) is on the side u ≥ i/S when l_i · (s, t, 1) ≥ 0, l_i = P(i/S, 0) × P(i/S, 1) in
+/// the face's coordinates, signed so that the corner u = 1 is on that side (likewise for v).
+/// The sign holds for every point of the quad's plane in front of the face (λ > 0), which is
+/// where the cells that see the quad look. Built per face on a quad's first cell.
+#[derive(Default)]
+struct GridLines {
+    /// Per quad, where its lines start in `lines` (`usize::MAX`: not built for this face).
+    at: Vec<usize>,
+    /// S + 1 lines u = i/S, then S + 1 lines v = j/S, per quad built.
+    lines: Vec<Line>,
+}
+
+/// A grid line seen from the centre: `n` · (s, t, 1) ≥ 0 on its far side, and where a row t
+/// crosses it, s = −(n_y t + n_z) / n_x = `slope` t + `offset` (divided once, not per row;
+/// infinite or NaN when n_x = 0, which no caller reads).
+#[derive(Clone, Copy)]
+struct Line {
+    n: DVec3,
+    slope: f64,
+    offset: f64,
+}
+
+impl Line {
+    fn new(n: DVec3) -> Self {
+        Self {
+            n,
+            slope: -n.y / n.x,
+            offset: -n.z / n.x,
+        }
+    }
+
+    #[inline]
+    fn crossing(&self, t: f64) -> f64 {
+        self.slope * t + self.offset
+    }
+}
+
+impl GridLines {
+    fn clear(&mut self, quads: usize) {
+        self.at.clear();
+        self.at.resize(quads, usize::MAX);
+        self.lines.clear();
+    }
+
+    /// Quad q's lines u = i/S and v = j/S (i, j = 0..=S), `frame` its corners' frame
+    /// coordinates.
+    fn get(&mut self, q: usize, s: usize, face: &Face, frame: &[DVec3; 4]) -> (&[Line], &[Line]) {
+        if self.at[q] == usize::MAX {
+            self.at[q] = self.lines.len();
+            let [l0, l1, l2, l3] = frame.map(|f| face.local(f));
+            let mut add = |a0: DVec3, a1: DVec3, b0: DVec3, b1: DVec3, far: DVec3| {
+                for i in 0..=s {
+                    let x = i as f64 / s as f64;
+                    let n = (a0 + (a1 - a0) * x).cross(b0 + (b1 - b0) * x);
+                    self.lines
+                        .push(Line::new(if n.dot(far) < 0.0 { -n } else { n }));
+                }
+            };
+            // u = x runs from P(x, 0) to P(x, 1); v = x from P(0, x) to P(1, x).
+            add(l0, l1, l3, l2, l1);
+            add(l0, l3, l1, l2, l3);
+        }
+        let k = self.at[q];
+        let (u, v) = self.lines[k..k + 2 * (s + 1)].split_at(s + 1);
+        (u, v)
+    }
+}
+
+/// Shares a cell whose centre lies on a grid line (`on.0`: the line u = i/S, `on.1`: v = j/S)
+/// between the patches on either side: half each, a quarter each at a corner. Out of the scan's
+/// loop: it is rare except in symmetric rooms.
+#[cold]
+#[inline(never)]
+fn share_on_lines(
+    result: &mut [f64],
+    (first, k): (usize, usize),
+    (i, j): (usize, usize),
+    on: (bool, bool),
+    delta: f64,
+) {
+    let us: &[usize] = if on.0 { &[i - 1, i] } else { &[i] };
+    let vs: &[usize] = if on.1 { &[j - 1, j] } else { &[j] };
+    let share = delta / (us.len() * vs.len()) as f64;
+    for &jj in vs {
+        for &ii in us {
+            result[first + jj * k + ii] += share;
+        }
+    }
+}
+
+/// Σ xᵢ in four running sums (independent additions the processor overlaps; a run of one
+/// patch's cells can be hundreds long at a high resolution).
+fn sum_of(xs: &[f64]) -> f64 {
+    let mut acc = [0.0; 4];
+    let chunks = xs.chunks_exact(4);
+    let tail: f64 = chunks.remainder().iter().sum();
+    for x in chunks {
+        for k in 0..4 {
+            acc[k] += x[k];
+        }
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
 /// `x.ceil()`, up to the sign of a zero, without the library call the baseline x86-64 target

@@ -3,6 +3,7 @@
 //!
 //! - [`form_factor`]: closed forms, the exact contour integral, quadrature.
 //! - [`hemicube`]: the hemicube's cell deltas and its form factors with occlusion; the hemisphere.
+//! - [`quad_grid`]: a quad cut into patches, and which patch a point of its plane is in.
 //! - [`form_factor_matrix`]: the n × n matrix.
 //! - [`solve`]: Jacobi, Gauss–Seidel and progressive refinement.
 //! - [`visibility`]: the quads that can hide patches, and exact form factors with occlusion.
@@ -27,6 +28,7 @@ pub mod adaptive;
 pub mod form_factor;
 pub mod form_factor_matrix;
 pub mod hemicube;
+pub mod quad_grid;
 mod smooth;
 pub mod solve;
 pub mod visibility;
@@ -151,8 +153,8 @@ pub struct Room {
 
 /// The most patches for which [`Room::accurate_method`] chooses the exact method in a room with
 /// occluders. Its cost grows like n² and with the occluders in the way: on the Cornell box (2
-/// cores) 0.3 s at 304 patches, 3 s at 1,216, 19 s at 2,736, against 0.06, 0.3 and 1.8 s for the
-/// hemicube 64–128.
+/// cores) 0.3 s at 304 patches, 3 s at 1,216, 19 s at 2,736, against 0.02–0.04, 0.09–0.27 and
+/// 0.25–0.46 s for the hemicube 64–128.
 pub const EXACT_UP_TO: usize = 1000;
 
 /// How to compute the form factors of a room.
@@ -403,11 +405,6 @@ pub enum Solver {
 }
 
 impl Room {
-    /// The patches as polygons (for the hemicube).
-    fn polygons(&self) -> Vec<Vec<DVec3>> {
-        self.patches.iter().map(|p| p.corners.to_vec()).collect()
-    }
-
     /// Each quad's patches: the index of its first and its s (an s × s grid, row by row).
     pub(crate) fn quad_grids(&self) -> Vec<(usize, usize)> {
         let mut grids = Vec::new();
@@ -422,6 +419,15 @@ impl Room {
             start += count;
         }
         grids
+    }
+
+    /// Each quad with its grid of patches, for finding the patch at a point.
+    fn quad_grid_maps(&self) -> Result<Vec<quad_grid::QuadGrid>> {
+        self.quad_grids()
+            .into_iter()
+            .zip(self.quad_corners())
+            .map(|((first, s), corners)| quad_grid::QuadGrid::new(corners, first, s))
+            .collect()
     }
 
     /// Each quad's corners, as the room file gives them (the outer corners of its patches).
@@ -536,11 +542,16 @@ impl Room {
                 })?;
             }
             FormFactorMethod::Hemicube { resolution } => {
+                // Each quad is scan-converted once, and each cell goes to the patch of the
+                // quad it sees (`Hemicube::grid_form_factors`): the same form factors as
+                // scan-converting every patch (up to cells on the lines between patches), at
+                // a fraction of the set-up.
                 let cube = hemicube::Hemicube::new(resolution)?;
-                let polys = self.polygons();
+                let grids = self.quad_grid_maps()?;
                 f.rows_mut().enumerate().try_for_each(|(i, row)| {
                     let p = &self.patches[i];
-                    row.copy_from_slice(&cube.form_factors(p.center, p.normal, &polys, Some(i))?);
+                    let fs = cube.grid_form_factors(p.center, p.normal, &grids, Some(p.quad))?;
+                    row.copy_from_slice(&fs);
                     Ok::<(), Error>(())
                 })?;
             }

@@ -120,6 +120,12 @@ pub(crate) const PHRASES: &[(&str, &str)] = &[
         "um ângulo de incidência em [0°, 90°]",
     ),
     ("fewer than 2³² − 1 polygons", "menos de 2³² − 1 polígonos"),
+    ("fewer than 2³² − 1 quads", "menos de 2³² − 1 quadriláteros"),
+    ("at least 1 patch per side", "pelo menos 1 retalho por lado"),
+    (
+        "a quad whose first two edges span a plane",
+        "um quadrilátero cujas duas primeiras arestas geram um plano",
+    ),
     (
         "one subdivision per quad of the room",
         "uma subdivisão por quadrilátero da sala",
