@@ -1053,9 +1053,10 @@ fn scanning_quads_once_gives_each_patch_its_own_cells() {
             .fold(worst_entry, |w, (x, y)| w.max((x - y).abs()));
     }
     // One top-face cell at the centre holds 1/(π (N/2)²) ≈ 3.1e-4 of the hemicube; measured:
-    // 1.8e-4 in one entry, 3.5e-4 in a row (one line of cells moved between neighbours).
-    assert!(worst_entry < 1e-3, "an entry moved {worst_entry}");
-    assert!(worst_row < 2e-3, "a row moved {worst_row} in all");
+    // 1.8e-4 in one entry, 3.5e-4 in a row (the cells on a line between two neighbours), so
+    // the bounds allow less than one central cell per entry and two in a row.
+    assert!(worst_entry < 3e-4, "an entry moved {worst_entry}");
+    assert!(worst_row < 6e-4, "a row moved {worst_row} in all");
 }
 
 /// A cell whose centre lies exactly on a line between two patches is shared by them. A diamond

@@ -331,19 +331,7 @@ impl Hemicube {
             });
         }
         let mut result = vec![0.0; polygons.len()];
-        // What each polygon writes into the item buffer: itself, or nothing if seen from behind.
-        let items = polygons
-            .iter()
-            .enumerate()
-            .filter(|&(id, _)| Some(id) != skip)
-            .map(|(id, poly)| {
-                let mark = if faces(poly, center) {
-                    id as u32
-                } else {
-                    NO_RECEIVER
-                };
-                (poly.as_slice(), mark)
-            });
+        let items = marked(polygons.iter().map(Vec::as_slice), skip, center);
         self.scan_faces(center, w, items, |face, rows, _, item| {
             let deltas = if face.side { &self.side } else { &self.top };
             // Summed run by run: a run of cells of one polygon adds into a local sum in the
@@ -409,35 +397,19 @@ impl Hemicube {
         // Each quad's corners in frame coordinates (d·u, d·v, d·w), d = corner − centre.
         let frames: Vec<[DVec3; 4]> = grids
             .iter()
-            .map(|g| {
-                g.corners().map(|p| {
-                    let d = p - center;
-                    DVec3::new(d.dot(u), d.dot(v), d.dot(w))
-                })
-            })
+            .map(|g| g.corners().map(|p| frame_coords(p, center, [u, v, w])))
             .collect();
-        let items = grids
-            .iter()
-            .enumerate()
-            .filter(|&(id, _)| Some(id) != skip)
-            .map(|(id, g)| {
-                let mark = if faces(g.corners(), center) {
-                    id as u32
-                } else {
-                    NO_RECEIVER
-                };
-                (g.corners().as_slice(), mark)
-            });
+        let items = marked(grids.iter().map(|g| g.corners().as_slice()), skip, center);
         let n = self.n;
         let (h, half_n) = (2.0 / n as f64, (n / 2) as f64);
         // Per face, each quad's grid lines as seen from the centre, made on first use.
         let mut lines = GridLines::default();
         // Per quad, the patch (i, j) its last cell went to on this face.
-        let mut at: Vec<(usize, usize)> = Vec::new();
+        let mut resume: Vec<(usize, usize)> = Vec::new();
         self.scan_faces(center, w, items, |face, rows, _, item| {
             lines.clear(grids.len());
-            at.clear();
-            at.resize(grids.len(), (0, 0));
+            resume.clear();
+            resume.resize(grids.len(), (0, 0));
             let deltas = if face.side { &self.side } else { &self.top };
             let t_lo = if face.side { 0.0 } else { -1.0 };
             for r in 0..rows {
@@ -465,10 +437,10 @@ impl Hemicube {
                     let g = &grids[q as usize];
                     if q != last {
                         if last != NO_RECEIVER {
-                            at[last as usize] = (i, j);
+                            resume[last as usize] = (i, j);
                         }
                         (ul, vl) = lines.get(q as usize, g.side(), face, &frames[q as usize]);
-                        (last, (i, j)) = (q, at[q as usize]);
+                        (last, (i, j)) = (q, resume[q as usize]);
                     }
                     // Which side of a line the cell's direction (s, t, 1) is on.
                     let side = |l: &Line| l.n.x * s + (l.n.y * t + l.n.z);
@@ -563,7 +535,7 @@ impl Hemicube {
                     result[patch] += sum;
                 }
                 if last != NO_RECEIVER {
-                    at[last as usize] = (i, j);
+                    resume[last as usize] = (i, j);
                 }
             }
         });
@@ -593,10 +565,7 @@ impl Hemicube {
         let mut ahead: Vec<(u32, std::ops::Range<usize>)> = Vec::new();
         for (poly, mark) in items {
             let start = frame.len();
-            frame.extend(poly.iter().map(|p| {
-                let d = *p - center;
-                DVec3::new(d.dot(u), d.dot(v), d.dot(w))
-            }));
+            frame.extend(poly.iter().map(|&p| frame_coords(p, center, [u, v, w])));
             if frame[start..].iter().any(|f| f.z > 0.0) {
                 ahead.push((mark, start..frame.len()));
             } else {
@@ -761,6 +730,33 @@ impl Hemicube {
             }
         }
     }
+}
+
+/// What each polygon writes into the item buffer, numbered in order and without `skip`:
+/// itself, or [`NO_RECEIVER`] if it shows its back to `center` (it still occludes).
+fn marked<'a>(
+    polygons: impl Iterator<Item = &'a [DVec3]>,
+    skip: Option<usize>,
+    center: DVec3,
+) -> impl Iterator<Item = (&'a [DVec3], u32)> {
+    polygons
+        .enumerate()
+        .filter(move |&(id, _)| Some(id) != skip)
+        .map(move |(id, poly)| {
+            let mark = if faces(poly, center) {
+                id as u32
+            } else {
+                NO_RECEIVER
+            };
+            (poly, mark)
+        })
+}
+
+/// A point's coordinates (d·u, d·v, d·w) in a patch's frame, d = p − centre.
+#[inline]
+fn frame_coords(p: DVec3, center: DVec3, [u, v, w]: [DVec3; 3]) -> DVec3 {
+    let d = p - center;
+    DVec3::new(d.dot(u), d.dot(v), d.dot(w))
 }
 
 /// A quad's grid lines seen from a hemicube's centre, in one face's coordinates: the line

@@ -3,7 +3,7 @@
 //!
 //! - [`form_factor`]: closed forms, the exact contour integral, quadrature.
 //! - [`hemicube`]: the hemicube's cell deltas and its form factors with occlusion; the hemisphere.
-//! - [`quad_grid`]: a quad cut into patches, and which patch a point of its plane is in.
+//! - [`quad_grid`]: a quad cut into an S × S grid of patches, its bilinear map.
 //! - [`form_factor_matrix`]: the n × n matrix.
 //! - [`solve`]: Jacobi, Gauss–Seidel and progressive refinement.
 //! - [`visibility`]: the quads that can hide patches, and exact form factors with occlusion.
@@ -338,13 +338,8 @@ impl RoomSpec {
                     }),
                 ));
             }
-            let q = spec.corners;
-            let at = |u: f64, v: f64| {
-                q[0] * (1.0 - u) * (1.0 - v)
-                    + q[1] * u * (1.0 - v)
-                    + q[2] * u * v
-                    + q[3] * (1.0 - u) * v
-            };
+            let grid = quad_grid::QuadGrid::new(spec.corners, patches.len(), s)?;
+            let at = |u: f64, v: f64| grid.point(u, v);
             let base = vertices.len();
             for j in 0..=s {
                 for i in 0..=s {
@@ -421,7 +416,7 @@ impl Room {
         grids
     }
 
-    /// Each quad with its grid of patches, for finding the patch at a point.
+    /// Each quad with its grid of patches (for the hemicube's scan quad by quad).
     fn quad_grid_maps(&self) -> Result<Vec<quad_grid::QuadGrid>> {
         self.quad_grids()
             .into_iter()

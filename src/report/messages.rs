@@ -123,10 +123,6 @@ pub(crate) const PHRASES: &[(&str, &str)] = &[
     ("fewer than 2³² − 1 quads", "menos de 2³² − 1 quadriláteros"),
     ("at least 1 patch per side", "pelo menos 1 retalho por lado"),
     (
-        "a quad whose first two edges span a plane",
-        "um quadrilátero cujas duas primeiras arestas geram um plano",
-    ),
-    (
         "one subdivision per quad of the room",
         "uma subdivisão por quadrilátero da sala",
     ),
