@@ -476,9 +476,16 @@ fn bad_rooms_name_the_quad_and_the_field() {
 
 #[test]
 fn shipped_rooms_build_and_solve() {
-    for name in ["unit-cube.json", "cornell-box.json"] {
+    // As shipped, and the Cornell box cut finer too (subdivision 12: floor patches wholly
+    // under the blocks).
+    for (name, subdivision) in [
+        ("unit-cube.json", None),
+        ("cornell-box.json", None),
+        ("cornell-box.json", Some(12)),
+    ] {
         let path = format!("{}/exercises/rooms/{name}", env!("CARGO_MANIFEST_DIR"));
-        let spec = RoomSpec::from_json(&std::fs::read_to_string(path).unwrap()).unwrap();
+        let mut spec = RoomSpec::from_json(&std::fs::read_to_string(path).unwrap()).unwrap();
+        spec.subdivision = subdivision.unwrap_or(spec.subdivision);
         let room = spec.build().unwrap();
         let f = room
             .form_factors(FormFactorMethod::Hemicube { resolution: 32 })
@@ -494,8 +501,11 @@ fn shipped_rooms_build_and_solve() {
                 .all(|b| b.is_finite() && *b >= 0.0)
         );
         // In the closed cube every patch sees the whole hemisphere; the Cornell box is open at
-        // its front (z = 0), so its rows sum to less than 1, and to 0 exactly for the floor
-        // patches whose centres are under a block (they see only the backs of its faces).
+        // its front (z = 0), so its rows sum to less than 1. Its floor runs on under the
+        // blocks: a floor patch wholly under one is buried (nothing of it in the room) and its
+        // row is 0 exactly (it sees only the backs of the block's faces); one that straddles a
+        // block's foot measures from its part in the room. The part of the floor in the room
+        // is its area less the blocks' footprints (shoelace), to the 16 × 16 samples' error.
         let tops: Vec<[DVec3; 4]> = spec
             .quads
             .iter()
@@ -512,20 +522,55 @@ fn shipped_rooms_build_and_solve() {
                 (0..4).all(|k| side(k) > 0.0) || (0..4).all(|k| side(k) < 0.0)
             })
         };
-        let mut hidden = 0;
+        let (mut hidden, mut straddling, mut floor_in_room) = (0, 0, 0.0);
         for (i, p) in room.patches.iter().enumerate() {
             let sum = f.row_sum(i);
             if name == "unit-cube.json" {
                 assert!((sum - 1.0).abs() < 1e-9, "{name} row {i}: {sum}");
-            } else if p.quad == 0 && under_a_block(p.center) {
+                assert_eq!(p.in_room, 1.0);
+                continue;
+            }
+            if p.quad == 0 {
+                floor_in_room += p.area * p.in_room;
+            }
+            let buried = p.corners.iter().filter(|&&c| under_a_block(c)).count();
+            if p.quad == 0 && buried == 4 {
                 hidden += 1;
-                assert_eq!(sum, 0.0, "{name} row {i}");
+                assert_eq!((p.in_room, sum), (0.0, 0.0), "{name} row {i}");
             } else {
+                if p.quad == 0 && buried > 0 {
+                    // A corner may reach in by less than the samples' spacing.
+                    straddling += usize::from(p.in_room < 1.0);
+                    assert!(p.in_room > 0.0, "{name} row {i}: {buried} corners under");
+                } else if p.quad == 0 {
+                    // A block's corner may reach into a patch whose corners are all clear.
+                    assert!(p.in_room > 0.8, "{name} row {i}: {}", p.in_room);
+                } else {
+                    assert_eq!(p.in_room, 1.0, "{name} row {i}");
+                }
                 assert!(sum <= 1.0 + 1e-9 && sum > 0.0, "{name} row {i}: {sum}");
             }
         }
         if name == "cornell-box.json" {
-            assert!(hidden > 0, "no floor patch under a block");
+            assert!(straddling > 0, "no floor patch straddles a block's foot");
+            assert_eq!(
+                hidden > 0,
+                subdivision.is_some(),
+                "{hidden} floor patches buried"
+            );
+            let shoelace = |q: &[DVec3]| {
+                let n = q.len();
+                0.5 * (0..n)
+                    .map(|k| q[k].x * q[(k + 1) % n].z - q[(k + 1) % n].x * q[k].z)
+                    .sum::<f64>()
+                    .abs()
+            };
+            let floor = shoelace(&spec.quads[0].corners);
+            let expected = floor - tops.iter().map(|q| shoelace(q)).sum::<f64>();
+            assert!(
+                (floor_in_room / expected - 1.0).abs() < 2e-3,
+                "the floor's part in the room: {floor_in_room} mm², footprints give {expected}"
+            );
         }
     }
 }
@@ -606,11 +651,13 @@ fn parallel_rectangles_small_against_their_distance() {
 /// (`exercises/rooms/cornell-reference.json`, made by `cornell_reference.py` beside it; noise
 /// 0.01–0.1 % per quad), averaged over each quad by area, at luz's defaults (subdivision 4,
 /// the exact method with the blocks' shadows clipped: `Room::accurate_method`). The floor
-/// agrees within 1.5 % (−1.0 %; the hemicube 64 was −3.9 %, and 6–9 % too bright before the
-/// orientation rule), the room's other surfaces within 4 % (the ceiling's strips around the
-/// light, −3.8 %: 4 × 4 patches each; 1.2 % at subdivision 12); the blocks' sides, cut into
-/// 4 × 4 patches each, are off by up to 21 % and are not checked here (see the book's radiosity
-/// chapter for the finer settings).
+/// agrees within 1.5 % (−0.9 %; the hemicube 64 was −3.9 %, and 6–9 % too bright before the
+/// orientation rule), the room's other surfaces within 3 % (the ceiling's strips around the
+/// light, −2.4 %: 4 × 4 patches each; −3.8 % before the floor's rows left out its points
+/// under the blocks). The blocks' sides, cut into 4 × 4 patches each, are off by up to 31 %
+/// and are not checked here: the sides facing light see the floor right (−3.5 to −5.5 %; −11
+/// to −13 % before), the dark sides see the blocks' shadows on the floor, which 4 × 4 floor
+/// patches blur (+14 to +31 %; see the book's radiosity chapter for the finer settings).
 #[test]
 fn cornell_box_against_the_path_traced_reference() {
     let (reference, spec) = cornell_box_and_reference();
@@ -627,7 +674,7 @@ fn cornell_box_against_the_path_traced_reference() {
             let bound = match name.as_str() {
                 n if n.contains("block side") => continue,
                 n if n.starts_with("floor") => 0.015,
-                _ => 0.04,
+                _ => 0.03,
             };
             assert!(r.abs() < bound, "{name}: {:+.2} %", 100.0 * r);
         }
@@ -644,7 +691,8 @@ fn cornell_box_and_reference() -> (serde_json::Value, RoomSpec) {
     )
 }
 
-/// Each quad's area-weighted mean radiosity against the path-traced reference's, per channel:
+/// Each quad's area-weighted mean radiosity (over the whole quad, the part buried under a
+/// block black, as the reference measures it) against the path-traced reference's, per channel:
 /// (quad name, relative error of R, G, B). Checks the reference's noise (under 0.2 %) too.
 fn against_the_reference(
     reference: &serde_json::Value,
@@ -660,9 +708,11 @@ fn against_the_reference(
             let (mut area, mut b) = (0.0, [0.0; 3]);
             for (p, bp) in room.patches.iter().zip(radiosity) {
                 if p.quad == qi {
+                    // A patch's radiosity is that of its part in the room; the reference's
+                    // points under the blocks see their insides and count as black.
                     area += p.area;
                     for c in 0..3 {
-                        b[c] += p.area * bp[c];
+                        b[c] += p.area * p.in_room * bp[c];
                     }
                 }
             }
@@ -682,8 +732,9 @@ fn against_the_reference(
 /// exact method), the quads whose neighbouring patches differ most, by flux, are cut finer
 /// within 640 patches — the floor (the blocks' shadows and footprints) into 16 × 16, the back
 /// and red walls into 8 × 8 — and solved again. Against the path tracer every room surface is then
-/// within 1.5 % (measured 1.1 %; 3.8 % before) and the blocks' sides within 6 % (5.0 %; 21 %
-/// before), where a uniform subdivision of 12 (2,736 patches) leaves them 7 % off.
+/// within 1 % (measured 0.66 %; 2.4 % before) and the blocks' sides within 7 % (6.2 %, the
+/// short block's side facing the open front, which sees the block's shadow on the floor; 31 %
+/// before).
 #[test]
 fn adaptive_subdivision_brings_the_cornell_box_to_the_reference() {
     let (reference, spec) = cornell_box_and_reference();
@@ -706,9 +757,9 @@ fn adaptive_subdivision_brings_the_cornell_box_to_the_reference() {
     assert!(fine.patches.len() <= 640);
     for (name, rel) in against_the_reference(&reference, &fine, &solve(&fine)) {
         let bound = if name.contains("block side") {
-            0.06
+            0.07
         } else {
-            0.015
+            0.01
         };
         for r in rel {
             assert!(r.abs() < bound, "{name}: {:+.2} %", 100.0 * r);
@@ -1040,7 +1091,7 @@ fn scanning_quads_once_gives_each_patch_its_own_cells() {
     let (mut worst_row, mut worst_entry) = (0.0f64, 0.0f64);
     for (i, p) in room.patches.iter().enumerate() {
         let by_patch = cube
-            .form_factors(p.center, p.normal, &polygons, Some(i))
+            .form_factors(p.viewpoint, p.normal, &polygons, Some(i))
             .unwrap();
         let row = f.row(i);
         let (a, b): (f64, f64) = (row.iter().sum(), by_patch.iter().sum());

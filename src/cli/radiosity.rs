@@ -63,6 +63,8 @@ struct PatchOut<'a> {
     surface: &'a str,
     center: [f64; 3],
     area: f64,
+    /// The fraction of the area in the room (not buried in a closed solid).
+    in_room: f64,
     radiosity: [f64; 3],
 }
 
@@ -284,6 +286,7 @@ pub fn run(a: &Args) -> Result<String, Failure> {
                 surface: &room.quad_names[p.quad],
                 center: p.center.to_array(),
                 area: p.area,
+                in_room: p.in_room,
                 radiosity: *b,
             })
             .collect(),

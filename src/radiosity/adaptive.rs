@@ -13,9 +13,9 @@
 //! of one patch has no neighbours within it and is never refined.
 //!
 //! On the Cornell box (304 patches, exact form factors), a budget of 700 cuts the floor into
-//! 16 × 16 patches and the three walls into 8 × 8: every room surface within 1.1 % of the path
-//! tracer and the blocks' sides within 4.9 %, against 3.8 % and 21 % before, in less time than
-//! a uniform subdivision of 8 (1.8 % and 13 %, 1,216 patches).
+//! 16 × 16 patches and the three walls into 8 × 8: every room surface within 0.7 % of the path
+//! tracer and the blocks' sides within 5.9 %, against 2.4 % and 31 % before, in less time than
+//! a uniform subdivision of 8 (0.6 % and 16 %, 1,216 patches).
 
 use super::Room;
 

@@ -129,6 +129,13 @@ pub struct Patch {
     pub center: DVec3,
     /// Area.
     pub area: f64,
+    /// The fraction of its area in the room, not buried in a closed solid (the floor under a
+    /// block that stands on it): [`visibility::Occluders::in_room`] at 16 × 16 samples; 1 in a
+    /// room without occluders. The patch's radiosity is that of this part.
+    pub in_room: f64,
+    /// Where a single viewpoint for the patch (the hemicube's) stands: its centre, or when the
+    /// centre is buried, the sample in the room nearest the mean of those in the room.
+    pub viewpoint: DVec3,
     /// E per channel.
     pub emission: [f64; 3],
     /// ρ per channel.
@@ -156,6 +163,10 @@ pub struct Room {
 /// cores) 0.3 s at 304 patches, 3 s at 1,216, 19 s at 2,736, against 0.02–0.04, 0.09–0.27 and
 /// 0.25–0.46 s for the hemicube 64–128.
 pub const EXACT_UP_TO: usize = 1000;
+
+/// Samples per side of the grid on which [`Patch::in_room`] is measured: 256 per patch, so a
+/// patch cut by a solid's foot has its part in the room to about 1/32 of its side along the cut.
+const IN_ROOM_SAMPLES: usize = 16;
 
 /// How to compute the form factors of a room.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -355,18 +366,32 @@ impl RoomSpec {
                         * (corners[2] - corners[0])
                             .cross(corners[3] - corners[1])
                             .length();
+                    let center = corners.iter().copied().sum::<DVec3>() / 4.0;
                     patches.push(Patch {
                         quad: qi,
                         corners,
                         vertices: vs,
                         normal,
-                        center: corners.iter().copied().sum::<DVec3>() / 4.0,
+                        center,
                         area,
+                        in_room: 1.0,
+                        viewpoint: center,
                         emission: spec.emission.rgb(),
                         reflectance: spec.reflectance.rgb(),
                     });
                 }
             }
+        }
+        let quads: Vec<[DVec3; 4]> = self.quads.iter().map(|q| q.corners).collect();
+        let occluders = visibility::Occluders::new(&quads)?;
+        if !occluders.is_empty() {
+            patches.par_iter_mut().for_each(|p| {
+                let (fraction, at) = occluders.in_room(&p.corners, p.quad, IN_ROOM_SAMPLES);
+                p.in_room = fraction;
+                if occluders.buried(p.center, p.normal, p.quad) {
+                    p.viewpoint = at.unwrap_or(p.center);
+                }
+            });
         }
         Ok(Room {
             name: self.name.clone().unwrap_or_else(|| "room".into()),
@@ -466,8 +491,8 @@ impl Room {
     /// with the occluders' shadows clipped away ([`visibility`]) in a room of up to
     /// [`EXACT_UP_TO`] patches otherwise — and the hemicube of the given resolution for a larger
     /// room with occluders, where the clipping would cost seconds to minutes. On the Cornell box
-    /// at its file's subdivision (304 patches) the exact method puts the floor within 1.1 % of
-    /// a path tracer where the hemicube 64 is 3.9 % off, in 0.3 s. Both settings are checked,
+    /// at its file's subdivision (304 patches) the exact method puts the floor within 0.9 % of
+    /// a path tracer where the hemicube 64 is 3.3 % off, in 0.3 s. Both settings are checked,
     /// whichever is chosen. Errors: an order outside 1–8, a resolution that is odd or outside
     /// 2–4096.
     ///
@@ -516,25 +541,34 @@ impl Room {
             FormFactorMethod::Exact { order } => {
                 check_order(order)?;
                 let occluders = visibility::Occluders::new(&self.quad_corners())?;
-                f.rows_mut().enumerate().try_for_each(|(i, row)| {
-                    let pi = &self.patches[i];
-                    for (j, pj) in self.patches.iter().enumerate() {
-                        row[j] = if i == j || pi.quad == pj.quad {
+                if occluders.is_empty() {
+                    f.rows_mut().enumerate().try_for_each(|(i, row)| {
+                        let pi = &self.patches[i];
+                        for (j, pj) in self.patches.iter().enumerate() {
                             // A planar patch sees neither itself nor its coplanar siblings.
-                            0.0
-                        } else if occluders.is_empty() {
-                            form_factor::patch_to_patch(&pi.corners, &pj.corners, order)?
-                        } else {
-                            visibility::visible_patch_to_patch(
-                                (&pi.corners, pi.quad),
-                                (&pj.corners, pj.quad),
-                                order,
-                                &occluders,
-                            )?
-                        };
-                    }
-                    Ok::<(), Error>(())
-                })?;
+                            row[j] = if pi.quad == pj.quad {
+                                0.0
+                            } else {
+                                form_factor::patch_to_patch(&pi.corners, &pj.corners, order)?
+                            };
+                        }
+                        Ok::<(), Error>(())
+                    })?;
+                } else {
+                    // Each row over the part of its patch in the room (`visible_row`).
+                    let all: Vec<([DVec3; 4], usize)> =
+                        self.patches.iter().map(|p| (p.corners, p.quad)).collect();
+                    f.rows_mut().enumerate().try_for_each(|(i, row)| {
+                        let pi = &self.patches[i];
+                        visibility::visible_row(
+                            (&pi.corners, pi.quad),
+                            &all,
+                            order,
+                            &occluders,
+                            row,
+                        )
+                    })?;
+                }
             }
             FormFactorMethod::Hemicube { resolution } => {
                 // Each quad is scan-converted once, and each cell goes to the patch of the
@@ -545,7 +579,7 @@ impl Room {
                 let grids = self.quad_grid_maps()?;
                 f.rows_mut().enumerate().try_for_each(|(i, row)| {
                     let p = &self.patches[i];
-                    let fs = cube.grid_form_factors(p.center, p.normal, &grids, Some(p.quad))?;
+                    let fs = cube.grid_form_factors(p.viewpoint, p.normal, &grids, Some(p.quad))?;
                     row.copy_from_slice(&fs);
                     Ok::<(), Error>(())
                 })?;
@@ -669,7 +703,8 @@ impl Room {
         if peak > 0.0 { 1.0 / peak } else { 1.0 }
     }
 
-    /// The radiosity at each vertex: the arithmetic mean of the patches around it (§6.4). The
+    /// The radiosity at each vertex: the arithmetic mean of the patches around it (§6.4), those
+    /// wholly buried in a solid ([`Patch::in_room`] 0) left out unless all are. The
     /// vertices of one quad are shared by its patches; across quads, the patches of every
     /// quad of the same *surface* (coplanar, same reflectance and emission) that touch the
     /// vertex count too, as a corner or anywhere on an edge, so the display has no seam where
@@ -696,31 +731,40 @@ impl Room {
     /// ```
     pub fn vertex_radiosity(&self, patch_radiosity: &[[f64; 3]]) -> Vec<[f64; 3]> {
         let smoothing = smooth::Smoothing::of(self);
-        let mut sum = vec![[0.0; 3]; self.vertices.len()];
-        let mut count = vec![0usize; self.vertices.len()];
-        let mut add = |v: usize, b: &[f64; 3]| {
-            for c in 0..3 {
-                sum[v][c] += b[c];
+        // Per vertex: the sums and counts over the patches in the room, and over all.
+        let n = self.vertices.len();
+        let (mut sum, mut count) = (vec![[[0.0; 3]; 2]; n], vec![[0usize; 2]; n]);
+        let mut add = |v: usize, p: usize| {
+            let b = &patch_radiosity[p];
+            for k in 0..2 {
+                if k == 1 || self.patches[p].in_room > 0.0 {
+                    for c in 0..3 {
+                        sum[v][k][c] += b[c];
+                    }
+                    count[v][k] += 1;
+                }
             }
-            count[v] += 1;
         };
-        for (p, b) in self.patches.iter().zip(patch_radiosity) {
+        for (i, p) in self.patches.iter().enumerate() {
             for &v in &p.vertices {
-                add(v, b);
+                add(v, i);
             }
         }
         for (v, patches) in smoothing.touching.iter().enumerate() {
             for &p in patches {
-                add(v, &patch_radiosity[p]);
+                add(v, p);
             }
         }
+        // A patch wholly buried (under a block: `Patch::in_room` 0) has no radiosity of its
+        // own to give the vertices it shares with patches in the room.
         sum.iter()
             .zip(&count)
-            .map(|(s, &n)| {
-                if n == 0 {
+            .map(|(s, n)| {
+                let k = if n[0] > 0 { 0 } else { 1 };
+                if n[k] == 0 {
                     [0.0; 3]
                 } else {
-                    s.map(|x| x / n as f64)
+                    s[k].map(|x| x / n[k] as f64)
                 }
             })
             .collect()

@@ -17,6 +17,7 @@
 
 use super::form_factor::{self, clip_above, quad_normal, quad_rule};
 use crate::error::Result;
+use crate::intersect::{Ray, triangle::watertight};
 use glam::DVec3;
 
 /// A quad that can hide patches from one another: its corners, unit normal, plane offset
@@ -36,6 +37,8 @@ struct Occluder {
 #[derive(Debug, Clone)]
 pub struct Occluders {
     occluders: Vec<Occluder>,
+    /// Every quad of the room (corners, unit normal), for [`Occluders::buried`].
+    faces: Vec<([DVec3; 4], DVec3)>,
     tolerance: f64,
 }
 
@@ -67,8 +70,10 @@ impl Occluders {
             .max(f64::MIN_POSITIVE);
         let tolerance = 1e-9 * size;
         let mut occluders = Vec::new();
+        let mut faces = Vec::with_capacity(quads.len());
         for (qi, q) in quads.iter().enumerate() {
             let normal = quad_normal(q)?;
+            faces.push((*q, normal));
             let offset = normal.dot(q[0]);
             let hides = quads
                 .iter()
@@ -88,8 +93,154 @@ impl Occluders {
         }
         Ok(Self {
             occluders,
+            faces,
             tolerance,
         })
+    }
+
+    /// Whether the point p of quad `own` (unit normal n, the side it lights) is *buried*:
+    /// inside a closed solid, like the floor under a block that stands on it. The ray from p
+    /// along n first meets the back of a quad (its normal along the ray); a point in a room
+    /// meets a front, or nothing. Never in a room without occluders (nothing can enclose).
+    /// A buried point sees only the solid's inside, which lights nothing.
+    ///
+    /// ```
+    /// use luz::radiosity::visibility::Occluders;
+    /// use glam::DVec3;
+    /// let v = |x: f64, y: f64, z: f64| DVec3::new(x, y, z);
+    /// // A floor facing up, and over part of it a box's top facing up (its underside faces
+    /// // the floor).
+    /// let floor = [v(0.0, 0.0, 0.0), v(0.0, 0.0, 1.0), v(1.0, 0.0, 1.0), v(1.0, 0.0, 0.0)];
+    /// let top = [v(0.2, 0.5, 0.2), v(0.2, 0.5, 0.6), v(0.6, 0.5, 0.6), v(0.6, 0.5, 0.2)];
+    /// let occ = Occluders::new(&[floor, top])?;
+    /// assert!(occ.buried(v(0.4, 0.0, 0.4), DVec3::Y, 0));
+    /// assert!(!occ.buried(v(0.8, 0.0, 0.8), DVec3::Y, 0));
+    /// # Ok::<(), luz::Error>(())
+    /// ```
+    #[must_use]
+    pub fn buried(&self, p: DVec3, n: DVec3, own: usize) -> bool {
+        if self.occluders.is_empty() {
+            return false;
+        }
+        let all: Vec<usize> = (0..self.faces.len()).filter(|&k| k != own).collect();
+        self.buried_among(p, n, &all)
+    }
+
+    /// [`Occluders::buried`] with the ray tested against the faces `candidates` only.
+    fn buried_among(&self, p: DVec3, n: DVec3, candidates: &[usize]) -> bool {
+        let Ok(ray) = Ray::new(p, n) else {
+            return false;
+        };
+        let mut nearest = (f64::INFINITY, false);
+        for &k in candidates {
+            let (q, normal) = &self.faces[k];
+            for (b, c) in [(q[1], q[2]), (q[2], q[3])] {
+                if let Some(h) = watertight(&ray, q[0], b, c, self.tolerance)
+                    && h.t < nearest.0
+                {
+                    nearest = (h.t, normal.dot(n) > 0.0);
+                }
+            }
+        }
+        nearest.1
+    }
+
+    /// The faces (not quad `own`) that a ray from a point of the patch `corners` along its
+    /// normal n can meet: some corner in front of the patch's plane, and their box in the
+    /// plane's two axes meeting the patch's. A superset: the nearest hit is among them.
+    fn above(&self, corners: &[DVec3; 4], n: DVec3, own: usize) -> Vec<usize> {
+        let (u, v) = n.any_orthonormal_pair();
+        let flat = |c: &[DVec3; 4]| {
+            c.iter().fold(
+                ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]),
+                |(lo, hi), p| {
+                    let (x, y) = (u.dot(*p), v.dot(*p));
+                    ([lo[0].min(x), lo[1].min(y)], [hi[0].max(x), hi[1].max(y)])
+                },
+            )
+        };
+        let (lo, hi) = flat(corners);
+        let plane = n.dot(corners[0]);
+        let tol = self.tolerance;
+        (0..self.faces.len())
+            .filter(|&k| {
+                let q = &self.faces[k].0;
+                if k == own || q.iter().all(|c| n.dot(*c) - plane <= tol) {
+                    return false;
+                }
+                let (a, b) = flat(q);
+                a[0] <= hi[0] + tol
+                    && a[1] <= hi[1] + tol
+                    && lo[0] <= b[0] + tol
+                    && lo[1] <= b[1] + tol
+            })
+            .collect()
+    }
+
+    /// The part of patch `corners` (of quad `own`) that is in the room, not [buried]: sampled
+    /// at the centres of a k × k grid of its bilinear map, each weighted by the map's area
+    /// there. Returns the fraction of the patch's area in the room (1 in a room without
+    /// occluders) and the sample in the room nearest to the mean of those in the room (none
+    /// when all are buried): where a single viewpoint for the patch (the hemicube's) should
+    /// stand. `k` ≥ 1.
+    ///
+    /// [buried]: Occluders::buried
+    ///
+    /// ```
+    /// use luz::radiosity::visibility::Occluders;
+    /// use glam::DVec3;
+    /// let v = |x: f64, y: f64, z: f64| DVec3::new(x, y, z);
+    /// let floor = [v(0.0, 0.0, 0.0), v(0.0, 0.0, 1.0), v(1.0, 0.0, 1.0), v(1.0, 0.0, 0.0)];
+    /// // A box's top over the floor's half x < 0.5.
+    /// let top = [v(-1.0, 0.5, -1.0), v(-1.0, 0.5, 2.0), v(0.5, 0.5, 2.0), v(0.5, 0.5, -1.0)];
+    /// let occ = Occluders::new(&[floor, top])?;
+    /// let (fraction, at) = occ.in_room(&floor, 0, 16);
+    /// assert_eq!(fraction, 0.5);
+    /// assert!(at.unwrap().x > 0.5);
+    /// # Ok::<(), luz::Error>(())
+    /// ```
+    #[must_use]
+    pub fn in_room(&self, corners: &[DVec3; 4], own: usize, k: usize) -> (f64, Option<DVec3>) {
+        let [q0, q1, q2, q3] = *corners;
+        let Ok(n) = quad_normal(corners) else {
+            return (0.0, None);
+        };
+        // Only a face that the normal rays meet from behind can bury a point; with none above
+        // the patch, all of it is in the room.
+        let above = self.above(corners, n, own);
+        if self.occluders.is_empty() || above.iter().all(|&j| self.faces[j].1.dot(n) <= 0.0) {
+            return (1.0, Some(corners.iter().copied().sum::<DVec3>() / 4.0));
+        }
+        let k = k.max(1);
+        let (mut total, mut kept, mut mean) = (0.0, 0.0, DVec3::ZERO);
+        let mut samples = Vec::with_capacity(k * k);
+        for b in 0..k {
+            for a in 0..k {
+                let (u, v) = ((a as f64 + 0.5) / k as f64, (b as f64 + 0.5) / k as f64);
+                let p = q0 * (1.0 - u) * (1.0 - v)
+                    + q1 * u * (1.0 - v)
+                    + q2 * u * v
+                    + q3 * (1.0 - u) * v;
+                let du = (q1 - q0) * (1.0 - v) + (q2 - q3) * v;
+                let dv = (q3 - q0) * (1.0 - u) + (q2 - q1) * u;
+                let w = du.cross(dv).length();
+                total += w;
+                if !self.buried_among(p, n, &above) {
+                    kept += w;
+                    mean += w * p;
+                    samples.push(p);
+                }
+            }
+        }
+        if kept == 0.0 {
+            return (0.0, None);
+        }
+        let mean = mean / kept;
+        let at = samples.into_iter().min_by(|a, b| {
+            a.distance_squared(mean)
+                .total_cmp(&b.distance_squared(mean))
+        });
+        (kept / total, at)
     }
 
     /// The indices (in the room's list) of the quads that can hide something.
@@ -164,6 +315,35 @@ impl Occluders {
             let m = (to[e] - p).cross(to[(e + 1) % 4] - p);
             outside(if m.dot(centre - p) < 0.0 { -m } else { m }, p)
         })
+    }
+
+    /// F_{dp→V}: the form factor from the point p (unit normal n) to the part V of patch `to`
+    /// (unit normal nj) that the occluders among `candidates` ([`Occluders::between`]) leave
+    /// it — the patch minus each one's shadow from p, in convex pieces, each by the contour
+    /// integral. The patch's orientation is not looked at (the caller decides what a back lights).
+    fn point_to_seen(
+        &self,
+        p: DVec3,
+        n: DVec3,
+        (to, nj): (&[DVec3; 4], DVec3),
+        candidates: &[usize],
+    ) -> Result<f64> {
+        let mut hiding = candidates
+            .iter()
+            .filter(|&&k| self.may_hide(k, p, n, (to, nj)))
+            .peekable();
+        if hiding.peek().is_none() {
+            return form_factor::point_polygon(p, n, to);
+        }
+        let mut seen = vec![to.to_vec()];
+        for &k in hiding {
+            seen = self.unshadowed(k, p, seen);
+        }
+        let mut f = 0.0;
+        for piece in &seen {
+            f += form_factor::point_polygon(p, n, piece)?;
+        }
+        Ok(f)
     }
 
     /// The convex pieces of `pieces` that occluder k does not hide from the point p: each
@@ -250,26 +430,115 @@ pub fn visible_patch_to_patch(
     let area: f64 = receiver.iter().map(|(_, w)| w).sum();
     let mut sum = 0.0;
     for &(p, w) in &receiver {
-        if nj.dot(p - to[0]) <= 0.0 {
-            continue; // the emitter's back: it lights nothing
-        }
-        let mut hiding = candidates
-            .iter()
-            .filter(|&&k| occluders.may_hide(k, p, ni, (to, nj)))
-            .peekable();
-        if hiding.peek().is_none() {
-            sum += w * form_factor::point_polygon(p, ni, to)?;
-            continue;
-        }
-        let mut seen = vec![to.to_vec()];
-        for &k in hiding {
-            seen = occluders.unshadowed(k, p, seen);
-        }
-        let mut f = 0.0;
-        for piece in &seen {
-            f += form_factor::point_polygon(p, ni, piece)?;
-        }
-        sum += w * f;
+        if nj.dot(p - to[0]) > 0.0 {
+            sum += w * occluders.point_to_seen(p, ni, (to, nj), &candidates)?;
+        } // else the emitter's back: it lights nothing
     }
     Ok(sum / area)
+}
+
+/// Row i of the form-factor matrix with what the `occluders` hide taken out, averaged over the
+/// part of the receiver `from` (patch i, quad `from_quad`) that is in the room: F_ij =
+/// Σ_{p in the room} w_p F_{dp→V_p} / Σ_{p in the room} w_p over its n × n Gauss–Legendre rule,
+/// V_p as in [`visible_patch_to_patch`], for every patch j of `patches` (corners, quad; 0 for
+/// the receiver's own quad). The points of the rule that are [buried](Occluders::buried) —
+/// inside a closed solid, like the floor under a block that stands on it — are left out: they
+/// see the solid's inside, which lights nothing, and counting them would darken the part of
+/// the patch that is in the room by the buried fraction (a patch straddling a block's foot
+/// would light the block's side too little). Its emission needs no such care: the solid's
+/// faces hide the buried part from every receiver. When every point is buried the row is the
+/// plain mean (zeros in a closed room). With no point buried this is
+/// [`visible_patch_to_patch`] for every j. `order` n ∈ [1, 8]; `row` has one entry per patch.
+/// Errors: a degenerate patch.
+///
+/// ```
+/// use luz::radiosity::visibility::{Occluders, visible_patch_to_patch, visible_row};
+/// use glam::DVec3;
+/// let v = |x: f64, y: f64, z: f64| DVec3::new(x, y, z);
+/// // A closed unit box, and a closed cube 0.5 wide standing on its floor, which runs on under it.
+/// let mut quads = vec![
+///     [v(0.0, 0.0, 0.0), v(0.0, 0.0, 1.0), v(1.0, 0.0, 1.0), v(1.0, 0.0, 0.0)], // floor
+///     [v(0.0, 1.0, 0.0), v(1.0, 1.0, 0.0), v(1.0, 1.0, 1.0), v(0.0, 1.0, 1.0)], // ceiling
+///     [v(0.0, 0.0, 0.0), v(1.0, 0.0, 0.0), v(1.0, 1.0, 0.0), v(0.0, 1.0, 0.0)],
+///     [v(0.0, 0.0, 1.0), v(0.0, 1.0, 1.0), v(1.0, 1.0, 1.0), v(1.0, 0.0, 1.0)],
+///     [v(0.0, 0.0, 0.0), v(0.0, 1.0, 0.0), v(0.0, 1.0, 1.0), v(0.0, 0.0, 1.0)],
+///     [v(1.0, 0.0, 0.0), v(1.0, 0.0, 1.0), v(1.0, 1.0, 1.0), v(1.0, 1.0, 0.0)],
+/// ];
+/// let (a, b, h) = (0.25, 0.75, 0.5); // the cube: over [a, b]² of the floor, h high, faces out
+/// quads.extend([
+///     [v(a, h, a), v(a, h, b), v(b, h, b), v(b, h, a)],
+///     [v(a, 0.0, a), v(a, h, a), v(b, h, a), v(b, 0.0, a)],
+///     [v(a, 0.0, b), v(b, 0.0, b), v(b, h, b), v(a, h, b)],
+///     [v(a, 0.0, a), v(a, 0.0, b), v(a, h, b), v(a, h, a)],
+///     [v(b, 0.0, a), v(b, h, a), v(b, h, b), v(b, 0.0, b)],
+/// ]);
+/// let patches: Vec<([DVec3; 4], usize)> = quads.iter().enumerate().map(|(k, q)| (*q, k)).collect();
+/// let occ = Occluders::new(&quads)?;
+/// let mut row = vec![0.0; patches.len()];
+/// visible_row((&quads[0], 0), &patches, 4, &occ, &mut row)?;
+/// // The floor's points in the room see a closed hemisphere: the row sums to 1 (to the rule's
+/// // error); the plain mean over all 16 points would sum to the part of the rule in the room.
+/// assert!((row.iter().sum::<f64>() - 1.0).abs() < 1e-3);
+/// let plain: f64 = (1..patches.len())
+///     .map(|j| visible_patch_to_patch((&quads[0], 0), (&quads[j], j), 4, &occ).unwrap())
+///     .sum();
+/// assert!(plain < 0.7);
+/// // The rest of the room is buried nowhere: its rows are the plain ones.
+/// visible_row((&quads[1], 1), &patches, 4, &occ, &mut row)?;
+/// assert_eq!(row[7], visible_patch_to_patch((&quads[1], 1), (&quads[7], 7), 4, &occ)?);
+/// # Ok::<(), luz::Error>(())
+/// ```
+pub fn visible_row(
+    (from, from_quad): (&[DVec3; 4], usize),
+    patches: &[([DVec3; 4], usize)],
+    order: usize,
+    occluders: &Occluders,
+    row: &mut [f64],
+) -> Result<()> {
+    let n = patches.len();
+    let ni = quad_normal(from)?;
+    let normals = patches
+        .iter()
+        .map(|(c, _)| quad_normal(c))
+        .collect::<Result<Vec<_>>>()?;
+    let receiver = quad_rule(from, order.clamp(1, 8));
+    // seen[k·n + j]: F from the rule's point k to the part of patch j it sees (front only).
+    let mut seen = vec![0.0; receiver.len() * n];
+    let mut candidates = Vec::new();
+    for (j, ((to, to_quad), nj)) in patches.iter().zip(&normals).enumerate() {
+        if *to_quad == from_quad {
+            continue; // a planar quad's patches see none of one another
+        }
+        occluders.between((from, from_quad), (to, *to_quad), &mut candidates);
+        for (k, &(p, _)) in receiver.iter().enumerate() {
+            if nj.dot(p - to[0]) > 0.0 {
+                seen[k * n + j] = occluders.point_to_seen(p, ni, (to, *nj), &candidates)?;
+            }
+        }
+    }
+    let in_room: Vec<bool> = receiver
+        .iter()
+        .map(|&(p, _)| !occluders.buried(p, ni, from_quad))
+        .collect();
+    let total: f64 = receiver.iter().map(|(_, w)| w).sum();
+    let kept: f64 = receiver
+        .iter()
+        .zip(&in_room)
+        .filter(|&(_, &keep)| keep)
+        .map(|((_, w), _)| w)
+        .sum();
+    let all = kept == 0.0;
+    let weight = if all { total } else { kept };
+    row.fill(0.0);
+    for (k, &(_, w)) in receiver.iter().enumerate() {
+        if all || in_room[k] {
+            for (r, s) in row.iter_mut().zip(&seen[k * n..(k + 1) * n]) {
+                *r += w * s;
+            }
+        }
+    }
+    for r in row.iter_mut() {
+        *r /= weight;
+    }
+    Ok(())
 }
