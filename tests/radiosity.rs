@@ -505,7 +505,8 @@ fn shipped_rooms_build_and_solve() {
         // blocks: a floor patch wholly under one is buried (nothing of it in the room) and its
         // row is 0 exactly (it sees only the backs of the block's faces); one that straddles a
         // block's foot measures from its part in the room. The part of the floor in the room
-        // is its area less the blocks' footprints (shoelace), to the 16 × 16 samples' error.
+        // is its area less the blocks' footprints (shoelace), to the 16 × 16 samples' error
+        // (5.5 × 10⁻⁵ measured at subdivisions 4 and 12).
         let tops: Vec<[DVec3; 4]> = spec
             .quads
             .iter()
@@ -568,7 +569,7 @@ fn shipped_rooms_build_and_solve() {
             let floor = shoelace(&spec.quads[0].corners);
             let expected = floor - tops.iter().map(|q| shoelace(q)).sum::<f64>();
             assert!(
-                (floor_in_room / expected - 1.0).abs() < 2e-3,
+                (floor_in_room / expected - 1.0).abs() < 2e-4,
                 "the floor's part in the room: {floor_in_room} mm², footprints give {expected}"
             );
         }

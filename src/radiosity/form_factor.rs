@@ -215,6 +215,16 @@ pub(crate) fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
     out
 }
 
+/// The bilinear map of quad `q` at (u, v) ∈ [0, 1]², P = q₀(1−u)(1−v) + q₁u(1−v) + q₂uv +
+/// q₃(1−u)v, and its area element |∂P/∂u × ∂P/∂v| there.
+pub(crate) fn bilinear_point(q: &[DVec3; 4], u: f64, v: f64) -> (DVec3, f64) {
+    let p =
+        q[0] * (1.0 - u) * (1.0 - v) + q[1] * u * (1.0 - v) + q[2] * u * v + q[3] * (1.0 - u) * v;
+    let du = (q[1] - q[0]) * (1.0 - v) + (q[2] - q[3]) * v;
+    let dv = (q[3] - q[0]) * (1.0 - u) + (q[2] - q[1]) * u;
+    (p, du.cross(dv).length())
+}
+
 /// Points and weights (summing to the area) of an n × n Gauss–Legendre rule on a planar
 /// quadrilateral (a, b, c, d) in order, through the bilinear map and its Jacobian.
 pub(crate) fn quad_rule(q: &[DVec3; 4], n: usize) -> Vec<(DVec3, f64)> {
@@ -222,13 +232,8 @@ pub(crate) fn quad_rule(q: &[DVec3; 4], n: usize) -> Vec<(DVec3, f64)> {
     let mut out = Vec::with_capacity(g.len() * g.len());
     for &(u, wu) in &g {
         for &(v, wv) in &g {
-            let p = q[0] * (1.0 - u) * (1.0 - v)
-                + q[1] * u * (1.0 - v)
-                + q[2] * u * v
-                + q[3] * (1.0 - u) * v;
-            let du = (q[1] - q[0]) * (1.0 - v) + (q[2] - q[3]) * v;
-            let dv = (q[3] - q[0]) * (1.0 - u) + (q[2] - q[1]) * u;
-            out.push((p, wu * wv * du.cross(dv).length()));
+            let (p, jacobian) = bilinear_point(q, u, v);
+            out.push((p, wu * wv * jacobian));
         }
     }
     out

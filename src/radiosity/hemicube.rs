@@ -79,6 +79,19 @@ struct Edge {
 /// holds polygon numbers as u32: 4 bytes a cell, not 8).
 const NO_RECEIVER: u32 = u32::MAX;
 
+/// The item buffer holds item numbers in 32 bits (half the memory of usize), one value kept
+/// for "no receiver": `count` items must be fewer. Errors: naming `name` and its count.
+fn check_item_count(name: &'static str, count: usize, expected: &'static str) -> Result<()> {
+    if count >= NO_RECEIVER as usize {
+        return Err(Error::Domain {
+            name,
+            value: count as f64,
+            expected,
+        });
+    }
+    Ok(())
+}
+
 /// ΔF of a top-face cell centred at (x, y, 1) with area ΔA: ΔA / (π (x² + y² + 1)²).
 ///
 /// ```
@@ -322,14 +335,7 @@ impl Hemicube {
         skip: Option<usize>,
     ) -> Result<Vec<f64>> {
         let w = unit("normal", normal)?;
-        // The item buffer holds polygon numbers in 32 bits (half the memory of usize).
-        if polygons.len() >= NO_RECEIVER as usize {
-            return Err(Error::Domain {
-                name: "polygons",
-                value: polygons.len() as f64,
-                expected: "fewer than 2³² − 1 polygons",
-            });
-        }
+        check_item_count("polygons", polygons.len(), "fewer than 2³² − 1 polygons")?;
         let mut result = vec![0.0; polygons.len()];
         let items = marked(polygons.iter().map(Vec::as_slice), skip, center);
         self.scan_faces(center, w, items, |face, rows, _, item| {
@@ -384,13 +390,7 @@ impl Hemicube {
         skip: Option<usize>,
     ) -> Result<Vec<f64>> {
         let w = unit("normal", normal)?;
-        if grids.len() >= NO_RECEIVER as usize {
-            return Err(Error::Domain {
-                name: "grids",
-                value: grids.len() as f64,
-                expected: "fewer than 2³² − 1 quads",
-            });
-        }
+        check_item_count("grids", grids.len(), "fewer than 2³² − 1 quads")?;
         let patches = grids.iter().map(|g| g.patches().end).max().unwrap_or(0);
         let mut result = vec![0.0; patches];
         let (u, v) = w.any_orthonormal_pair();

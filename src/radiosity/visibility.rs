@@ -122,17 +122,21 @@ impl Occluders {
         if self.occluders.is_empty() {
             return false;
         }
-        let all: Vec<usize> = (0..self.faces.len()).filter(|&k| k != own).collect();
-        self.buried_among(p, n, &all)
+        self.buried_among(p, n, (0..self.faces.len()).filter(|&k| k != own))
     }
 
     /// [`Occluders::buried`] with the ray tested against the faces `candidates` only.
-    fn buried_among(&self, p: DVec3, n: DVec3, candidates: &[usize]) -> bool {
+    fn buried_among(
+        &self,
+        p: DVec3,
+        n: DVec3,
+        candidates: impl IntoIterator<Item = usize>,
+    ) -> bool {
         let Ok(ray) = Ray::new(p, n) else {
             return false;
         };
         let mut nearest = (f64::INFINITY, false);
-        for &k in candidates {
+        for k in candidates {
             let (q, normal) = &self.faces[k];
             for (b, c) in [(q[1], q[2]), (q[2], q[3])] {
                 if let Some(h) = watertight(&ray, q[0], b, c, self.tolerance)
@@ -201,7 +205,6 @@ impl Occluders {
     /// ```
     #[must_use]
     pub fn in_room(&self, corners: &[DVec3; 4], own: usize, k: usize) -> (f64, Option<DVec3>) {
-        let [q0, q1, q2, q3] = *corners;
         let Ok(n) = quad_normal(corners) else {
             return (0.0, None);
         };
@@ -217,15 +220,9 @@ impl Occluders {
         for b in 0..k {
             for a in 0..k {
                 let (u, v) = ((a as f64 + 0.5) / k as f64, (b as f64 + 0.5) / k as f64);
-                let p = q0 * (1.0 - u) * (1.0 - v)
-                    + q1 * u * (1.0 - v)
-                    + q2 * u * v
-                    + q3 * (1.0 - u) * v;
-                let du = (q1 - q0) * (1.0 - v) + (q2 - q3) * v;
-                let dv = (q3 - q0) * (1.0 - u) + (q2 - q1) * u;
-                let w = du.cross(dv).length();
+                let (p, w) = form_factor::bilinear_point(corners, u, v);
                 total += w;
-                if !self.buried_among(p, n, &above) {
+                if !self.buried_among(p, n, above.iter().copied()) {
                     kept += w;
                     mean += w * p;
                     samples.push(p);
