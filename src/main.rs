@@ -108,8 +108,9 @@ enum Command {
         /// The iterative solver.
         #[arg(long, value_enum, default_value_t = SolverArg::GaussSeidel)]
         solver: SolverArg,
-        /// Override the room's subdivision (patches per side of each quad), 1 to 64.
-        #[arg(long)]
+        /// Cut every quad into N × N patches, 1 to 64 (overrides the room's subdivision and
+        /// each quad's own).
+        #[arg(long, value_name = "N")]
         subdivision: Option<usize>,
         /// Stop when the residual is below this.
         #[arg(long, default_value_t = 1e-8, allow_hyphen_values = true)]

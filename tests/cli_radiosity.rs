@@ -49,6 +49,8 @@ fn json_output_has_every_patch() {
         .args([
             "radiosity",
             &room("cornell-box.json"),
+            "--subdivision",
+            "4",
             "--format",
             "json",
             "--resolution",
@@ -187,8 +189,8 @@ fn study_radiosity_runs_small() {
 }
 
 /// The exact method handles occlusion: on the Cornell box `--form-factors exact` solves (it
-/// used to be refused), and the default (`auto`) chooses it at the file's 304 patches and says
-/// so. Per patch and channel the two methods agree: the hemicube 256 differs by a median of
+/// used to be refused), and the default (`auto`) chooses it (here at 4 × 4 patches a quad, 304
+/// patches; the library's test checks the choice as shipped) and says so. Per patch and channel the two methods agree: the hemicube 256 differs by a median of
 /// 0.2 % and a 90th percentile of 2.6 % (bounds 1 % and 5 %; patches brighter than 1 % of the
 /// light) — it measures from each patch's centre only, the exact method over its area.
 #[test]
@@ -206,20 +208,19 @@ fn the_exact_method_solves_an_occluded_room() {
         serde_json::from_slice(&out).unwrap()
     };
     let cornell = room("cornell-box.json");
-    let exact = run(&[&cornell, "--form-factors", "exact"]);
-    let auto = run(&[&cornell]);
+    let cornell = [cornell.as_str(), "--subdivision", "4"];
+    let exact = run(&[&cornell[..], &["--form-factors", "exact"]].concat());
+    let auto = run(&cornell);
     assert_eq!(
         exact["patches"], auto["patches"],
         "auto chose the exact method"
     );
     assert_eq!(auto["form_factors"]["method"], "exact");
     let hemi = run(&[
-        &cornell,
-        "--form-factors",
-        "hemicube",
-        "--resolution",
-        "256",
-    ]);
+        &cornell[..],
+        &["--form-factors", "hemicube", "--resolution", "256"],
+    ]
+    .concat());
     let values = |v: &serde_json::Value| -> Vec<f64> {
         v["patches"]
             .as_array()

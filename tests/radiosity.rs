@@ -476,16 +476,19 @@ fn bad_rooms_name_the_quad_and_the_field() {
 
 #[test]
 fn shipped_rooms_build_and_solve() {
-    // As shipped, and the Cornell box cut finer too (subdivision 12: floor patches wholly
-    // under the blocks).
+    // As shipped (the Cornell box's floor 32 × 32: patches wholly under the blocks), and the
+    // Cornell box cut 4 × 4 everywhere (none wholly under a block) and 12 × 12.
     for (name, subdivision) in [
         ("unit-cube.json", None),
         ("cornell-box.json", None),
+        ("cornell-box.json", Some(4)),
         ("cornell-box.json", Some(12)),
     ] {
         let path = format!("{}/exercises/rooms/{name}", env!("CARGO_MANIFEST_DIR"));
         let mut spec = RoomSpec::from_json(&std::fs::read_to_string(path).unwrap()).unwrap();
-        spec.subdivision = subdivision.unwrap_or(spec.subdivision);
+        if let Some(s) = subdivision {
+            spec = spec.uniform(s);
+        }
         let room = spec.build().unwrap();
         let f = room
             .form_factors(FormFactorMethod::Hemicube { resolution: 32 })
@@ -506,7 +509,7 @@ fn shipped_rooms_build_and_solve() {
         // row is 0 exactly (it sees only the backs of the block's faces); one that straddles a
         // block's foot measures from its part in the room. The part of the floor in the room
         // is its area less the blocks' footprints (shoelace), to the 16 × 16 samples' error
-        // (5.5 × 10⁻⁵ measured at subdivisions 4 and 12).
+        // (5.5 × 10⁻⁵ measured at subdivisions 4 and 12, 2 × 10⁻⁶ as shipped).
         let tops: Vec<[DVec3; 4]> = spec
             .quads
             .iter()
@@ -540,23 +543,47 @@ fn shipped_rooms_build_and_solve() {
                 assert_eq!((p.in_room, sum), (0.0, 0.0), "{name} row {i}");
             } else {
                 if p.quad == 0 && buried > 0 {
-                    // A corner may reach in by less than the samples' spacing.
+                    // The part in the room, counted independently on 64 × 64 points (the
+                    // patches are near-parallelograms: equal weights): within 0.01 (measured
+                    // 5.4 × 10⁻³). A corner may reach in by less than the 16 × 16 samples'
+                    // spacing, leaving in_room 0.
                     straddling += usize::from(p.in_room < 1.0);
-                    assert!(p.in_room > 0.0, "{name} row {i}: {buried} corners under");
+                    let c = p.corners;
+                    let clear = (0..64 * 64)
+                        .filter(|k| {
+                            let (u, v) = ((k % 64) as f64 + 0.5, (k / 64) as f64 + 0.5);
+                            let (u, v) = (u / 64.0, v / 64.0);
+                            let at = c[0] * (1.0 - u) * (1.0 - v)
+                                + c[1] * u * (1.0 - v)
+                                + c[2] * u * v
+                                + c[3] * (1.0 - u) * v;
+                            !under_a_block(at)
+                        })
+                        .count() as f64
+                        / 4096.0;
+                    assert!(
+                        (p.in_room - clear).abs() < 0.01,
+                        "{name} row {i}: {buried} corners under, in_room {} against {clear}",
+                        p.in_room
+                    );
                 } else if p.quad == 0 {
                     // A block's corner may reach into a patch whose corners are all clear.
                     assert!(p.in_room > 0.8, "{name} row {i}: {}", p.in_room);
                 } else {
                     assert_eq!(p.in_room, 1.0, "{name} row {i}");
                 }
-                assert!(sum <= 1.0 + 1e-9 && sum > 0.0, "{name} row {i}: {sum}");
+                if p.in_room == 0.0 {
+                    assert_eq!(sum, 0.0, "{name} row {i}: a sliver measured as buried");
+                } else {
+                    assert!(sum <= 1.0 + 1e-9 && sum > 0.0, "{name} row {i}: {sum}");
+                }
             }
         }
         if name == "cornell-box.json" {
             assert!(straddling > 0, "no floor patch straddles a block's foot");
             assert_eq!(
                 hidden > 0,
-                subdivision.is_some(),
+                subdivision != Some(4),
                 "{hidden} floor patches buried"
             );
             let shoelace = |q: &[DVec3]| {
@@ -650,34 +677,50 @@ fn parallel_rectangles_small_against_their_distance() {
 
 /// The Cornell box against an independent path tracer: Mitsuba 3's per-patch radiosities
 /// (`exercises/rooms/cornell-reference.json`, made by `cornell_reference.py` beside it; noise
-/// 0.01–0.1 % per quad), averaged over each quad by area, at luz's defaults (subdivision 4,
-/// the exact method with the blocks' shadows clipped: `Room::accurate_method`). The floor
-/// agrees within 1.5 % (−0.9 %; the hemicube 64 was −3.9 %, and 6–9 % too bright before the
-/// orientation rule), the room's other surfaces within 3 % (the ceiling's strips around the
-/// light, −2.4 %: 4 × 4 patches each; −3.8 % before the floor's rows left out its points
-/// under the blocks). The blocks' sides, cut into 4 × 4 patches each, are off by up to 31 %
-/// and are not checked here: the sides facing light see the floor right (−3.5 to −5.5 %; −11
-/// to −13 % before), the dark sides see the blocks' shadows on the floor, which 4 × 4 floor
-/// patches blur (+14 to +31 %; see the book's radiosity chapter for the finer settings).
+/// 0.01–0.1 % per quad), averaged over each quad by area, at luz's defaults: the room as
+/// shipped (floor 32 × 32, walls and ceiling 6 × 6, blocks and light 4 × 4: 1,452 patches) and
+/// the exact method with the blocks' shadows clipped (`Room::accurate_method`). Every surface
+/// is within 2 %: the room within 1 % (measured: floor −0.60 %, ceiling's strips −0.84 to
+/// +0.74 %, walls within 0.19 %), the blocks' sides within 2 % (−0.76 to +1.90 %, the short
+/// block's dark sides, which see its shadow on the floor).
+///
+/// And at 4 × 4 patches a quad (304), where the floor was first meshed: the floor within 1.5 %
+/// (−0.9 %; the hemicube 64 was −3.9 %, and 6–9 % too bright before the orientation rule),
+/// the room's other surfaces within 3 % (the ceiling's strips around the light, −2.4 %; −3.8 %
+/// before the floor's rows left out its points under the blocks). The blocks' sides are not
+/// checked there: the dark ones see the blocks' shadows on the floor, which 4 × 4 floor patches
+/// blur (+14 to +31 %; the book's radiosity chapter has the table).
 #[test]
 fn cornell_box_against_the_path_traced_reference() {
     let (reference, spec) = cornell_box_and_reference();
-    assert_eq!(reference["subdivision"], spec.subdivision);
-    let room = spec.build().unwrap();
-    let method = room.accurate_method(4, 64).unwrap();
-    assert_eq!(method, FormFactorMethod::Exact { order: 4 });
-    let f = room.form_factors(method).unwrap();
-    let s = room
-        .solve(&f, Solver::GaussSeidel, &SolveOptions::default())
-        .unwrap();
-    for (name, rel) in against_the_reference(&reference, &room, &s.radiosity) {
-        for r in rel {
+    for (spec, floor, room_bound, sides) in [
+        (spec.clone(), 0.01, 0.01, Some(0.02)),
+        (spec.uniform(4), 0.015, 0.03, None),
+    ] {
+        let room = spec.build().unwrap();
+        let method = room.accurate_method(4, 64).unwrap();
+        assert_eq!(method, FormFactorMethod::Exact { order: 4 });
+        let f = room.form_factors(method).unwrap();
+        let s = room
+            .solve(&f, Solver::GaussSeidel, &SolveOptions::default())
+            .unwrap();
+        let patches = room.patches.len();
+        for (name, rel) in against_the_reference(&reference, &room, &s.radiosity) {
             let bound = match name.as_str() {
-                n if n.contains("block side") => continue,
-                n if n.starts_with("floor") => 0.015,
-                _ => 0.03,
+                n if n.contains("block side") => match sides {
+                    Some(b) => b,
+                    None => continue,
+                },
+                n if n.starts_with("floor") => floor,
+                _ => room_bound,
             };
-            assert!(r.abs() < bound, "{name}: {:+.2} %", 100.0 * r);
+            for r in rel {
+                assert!(
+                    r.abs() < bound,
+                    "{patches} patches, {name}: {:+.2} %",
+                    100.0 * r
+                );
+            }
         }
     }
 }
@@ -729,8 +772,8 @@ fn against_the_reference(
         .collect()
 }
 
-/// Adaptive subdivision on the Cornell box: from the default solution (304 patches, the
-/// exact method), the quads whose neighbouring patches differ most, by flux, are cut finer
+/// Adaptive subdivision on the Cornell box: from the solution at 4 × 4 patches a quad (304
+/// patches, the exact method), the quads whose neighbouring patches differ most, by flux, are cut finer
 /// within 640 patches — the floor (the blocks' shadows and footprints) into 16 × 16, the back
 /// and red walls into 8 × 8 — and solved again. Against the path tracer every room surface is then
 /// within 1 % (measured 0.66 %; 2.4 % before) and the blocks' sides within 7 % (6.2 %, the
@@ -747,6 +790,7 @@ fn adaptive_subdivision_brings_the_cornell_box_to_the_reference() {
             .unwrap()
             .radiosity
     };
+    let spec = spec.uniform(4);
     let coarse = spec.build().unwrap();
     let plan = coarse.adaptive_subdivisions(&solve(&coarse), 640);
     assert_eq!(
@@ -850,10 +894,7 @@ fn the_books_radiosity_images_are_what_the_code_renders() {
         let text = std::fs::read_to_string(format!("{root}/exercises/rooms/{room}.json")).unwrap();
         let mut spec = RoomSpec::from_json(&text).unwrap();
         if let Some(s) = subdivision {
-            spec.subdivision = s;
-            for q in &mut spec.quads {
-                q.subdivision = None;
-            }
+            spec = spec.uniform(s);
         }
         let room_built = spec.build().unwrap();
         let method = room_built.accurate_method(4, resolution).unwrap();
@@ -1081,9 +1122,8 @@ fn a_lamp_in_a_ceiling_keeps_its_edge() {
 /// patches. A wrong patch lookup moves whole patches' worth (0.17 in one entry, seen).
 #[test]
 fn scanning_quads_once_gives_each_patch_its_own_cells() {
-    let (_, mut spec) = cornell_box_and_reference();
-    spec.subdivision = 5;
-    let room = spec.build().unwrap();
+    let (_, spec) = cornell_box_and_reference();
+    let room = spec.uniform(5).build().unwrap();
     let f = room
         .form_factors(FormFactorMethod::Hemicube { resolution: 64 })
         .unwrap();

@@ -54,9 +54,19 @@ k = dot(n, sub(d, a)) / dot(n, n)
 d = [round(d[i] - k * n[i], 6) for i in range(3)]
 walls.append(("left wall (red)", [a, b, c, d], R, None))
 
+# Each quad's own subdivision: the floor 32 x 32 (the blocks' shadows and feet; the blocks'
+# dark sides see them), the walls and the ceiling 6 x 6, the light and the blocks at the room's
+# 4 x 4. 1,452 patches; the book's radiosity chapter ("The Cornell box as shipped") gives the
+# measurements against the path tracer that chose it.
+OWN_SUBDIVISION = {"floor (white)": 32, "light": None}
+
 quads = []
 for name, corners, rho, em in walls:
-    q = {"name": name, "corners": oriented(corners, room_centre), "reflectance": rho}
+    q = {"name": name}
+    s = OWN_SUBDIVISION.get(name, 6)
+    if s:
+        q["subdivision"] = s
+    q.update({"corners": oriented(corners, room_centre), "reflectance": rho})
     if em:
         q["emission"] = em
     quads.append(q)

@@ -106,14 +106,11 @@ fn load_spec(path: &std::path::Path, subdivision: Option<usize>) -> Result<RoomS
         path,
         super::MAX_JSON_BYTES,
     )?;
-    let mut spec = RoomSpec::from_json(&text).map_err(|e| Failure::in_file(path, e))?;
-    if let Some(s) = subdivision {
-        spec.subdivision = s;
-        for q in &mut spec.quads {
-            q.subdivision = None;
-        }
-    }
-    Ok(spec)
+    let spec = RoomSpec::from_json(&text).map_err(|e| Failure::in_file(path, e))?;
+    Ok(match subdivision {
+        Some(s) => spec.uniform(s),
+        None => spec,
+    })
 }
 
 /// The memory luz may give the form-factor matrix by default: 80 % of what the system reports

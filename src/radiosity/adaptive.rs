@@ -12,7 +12,7 @@
 //! are creases or the edges of lamps, which no subdivision removes, and do not count; a quad
 //! of one patch has no neighbours within it and is never refined.
 //!
-//! On the Cornell box (304 patches, exact form factors), a budget of 700 cuts the floor into
+//! On the Cornell box cut 4 × 4 (304 patches, exact form factors), a budget of 700 cuts the floor into
 //! 16 × 16 patches and the three walls into 8 × 8: every room surface within 0.7 % of the path
 //! tracer and the blocks' sides within 5.9 %, against 2.4 % and 31 % before, in less time than
 //! a uniform subdivision of 8 (0.6 % and 16 %, 1,216 patches).
@@ -148,5 +148,28 @@ impl super::RoomSpec {
             q.subdivision = Some(s);
         }
         Ok(spec)
+    }
+
+    /// The same room with every quad cut into `subdivision` × `subdivision` patches: the room's
+    /// subdivision set and each quad's own cleared (what `--subdivision` does). The shipped
+    /// Cornell box cuts its floor finer than its blocks; at 4 everywhere it is the 304-patch
+    /// room of the book's comparisons. The subdivision is checked by [`RoomSpec::build`].
+    ///
+    /// ```
+    /// use luz::radiosity::RoomSpec;
+    /// let spec = RoomSpec::from_json(r#"{ "subdivision": 2, "quads": [
+    ///   { "corners": [[0,0,0],[2,0,0],[2,2,0],[0,2,0]], "reflectance": 0.5, "subdivision": 8 } ] }"#)?;
+    /// assert_eq!(spec.build()?.patches.len(), 64);
+    /// assert_eq!(spec.uniform(3).build()?.patches.len(), 9);
+    /// # Ok::<(), luz::Error>(())
+    /// ```
+    #[must_use]
+    pub fn uniform(&self, subdivision: usize) -> Self {
+        let mut spec = self.clone();
+        spec.subdivision = subdivision;
+        for q in &mut spec.quads {
+            q.subdivision = None;
+        }
+        spec
     }
 }

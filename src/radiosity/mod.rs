@@ -160,9 +160,12 @@ pub struct Room {
 
 /// The most patches for which [`Room::accurate_method`] chooses the exact method in a room with
 /// occluders. Its cost grows like n² and with the occluders in the way: on the Cornell box (2
-/// cores) 0.3 s at 304 patches, 3 s at 1,216, 19 s at 2,736, against 0.02–0.04, 0.09–0.27 and
-/// 0.25–0.46 s for the hemicube 64–128.
-pub const EXACT_UP_TO: usize = 1000;
+/// cores, `--subdivision` 4, 8, 12) 0.09 s at 304 patches, 1.0 s at 1,216, 4.2 s at 2,736,
+/// against 0.01, 0.04 and 0.13 s for the hemicube 64 (one machine, one day; on a day it ran
+/// 2.5 times slower, 0.3, 3 and 19 s). The bound takes in the shipped Cornell box as it is
+/// meshed (1,452 patches, 1.4 s), where the exact method is within 1.9 % of a path tracer on
+/// every surface and the hemicube 64 is 5.5 % off.
+pub const EXACT_UP_TO: usize = 1500;
 
 /// Samples per side of the grid on which [`Patch::in_room`] is measured: 256 per patch, so a
 /// patch cut by a solid's foot has its part in the room to about 1/32 of its side along the cut.
@@ -491,10 +494,11 @@ impl Room {
     /// with the occluders' shadows clipped away ([`visibility`]) in a room of up to
     /// [`EXACT_UP_TO`] patches otherwise — and the hemicube of the given resolution for a larger
     /// room with occluders, where the clipping would cost seconds to minutes. On the Cornell box
-    /// at its file's subdivision (304 patches) the exact method puts the floor within 0.9 % of
-    /// a path tracer where the hemicube 64 is 3.3 % off, in 0.3 s. Both settings are checked,
-    /// whichever is chosen. Errors: an order outside 1–8, a resolution that is odd or outside
-    /// 2–4096.
+    /// as shipped (1,452 patches) the exact method puts every surface within 1.9 % of a path
+    /// tracer where the hemicube 64 is 5.5 % off, in 1.4 s; at 4 × 4 patches a quad (304) it
+    /// puts the floor within 0.9 % where the hemicube 64 is 3.3 % off. Both settings are
+    /// checked, whichever is chosen. Errors: an order outside 1–8, a resolution that is odd or
+    /// outside 2–4096.
     ///
     /// ```
     /// use luz::radiosity::{FormFactorMethod, RoomSpec};
@@ -503,10 +507,10 @@ impl Room {
     /// assert_eq!(room.accurate_method(4, 64)?, FormFactorMethod::Exact { order: 4 });
     /// assert!(room.accurate_method(4, 33).is_err()); // checked, though not used here
     /// let cornell = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/exercises/rooms/cornell-box.json"))?;
-    /// let mut spec = RoomSpec::from_json(&cornell)?;
+    /// let spec = RoomSpec::from_json(&cornell)?;
     /// assert_eq!(spec.build()?.accurate_method(4, 64)?, FormFactorMethod::Exact { order: 4 });
-    /// spec.subdivision = 8; // 1216 patches
-    /// assert_eq!(spec.build()?.accurate_method(4, 64)?, FormFactorMethod::Hemicube { resolution: 64 });
+    /// let fine = spec.uniform(12).build()?; // 2,736 patches
+    /// assert_eq!(fine.accurate_method(4, 64)?, FormFactorMethod::Hemicube { resolution: 64 });
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     pub fn accurate_method(&self, order: usize, resolution: usize) -> Result<FormFactorMethod> {

@@ -805,10 +805,7 @@ pub fn study_radiosity(
     use crate::radiosity::{FormFactorMethod, Solver, solve::SolveOptions};
     let mut rows = Vec::new();
     for &s in subdivisions {
-        let mut spec = spec.clone();
-        spec.subdivision = s;
-        spec.quads.iter_mut().for_each(|q| q.subdivision = None);
-        let room = spec.build()?;
+        let room = spec.uniform(s).build()?;
         for &method in methods {
             let (t_ff, f) = median_seconds(reps, || room.form_factors(method))?;
             let mut solvers = Vec::new();
