@@ -189,10 +189,11 @@ fn study_radiosity_runs_small() {
 }
 
 /// The exact method handles occlusion: on the Cornell box `--form-factors exact` solves (it
-/// used to be refused), and the default (`auto`) chooses it (here at 4 × 4 patches a quad, 304
-/// patches; the library's test checks the choice as shipped) and says so. Per patch and channel the two methods agree: the hemicube 256 differs by a median of
-/// 0.2 % and a 90th percentile of 2.6 % (bounds 1 % and 5 %; patches brighter than 1 % of the
-/// light) — it measures from each patch's centre only, the exact method over its area.
+/// used to be refused), and the default (`auto`) chooses it and says so (here at 4 × 4 patches
+/// a quad, 304 patches; the library's test checks the choice as shipped). Per patch and channel
+/// the two methods agree: the hemicube 256 differs by a median of 0.2 % and a 90th percentile
+/// of 2.6 % (bounds 1 % and 5 %; patches brighter than 1 % of the light) — it measures from
+/// each patch's centre only, the exact method over its area.
 #[test]
 fn the_exact_method_solves_an_occluded_room() {
     let run = |args: &[&str]| -> serde_json::Value {

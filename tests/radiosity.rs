@@ -773,12 +773,12 @@ fn against_the_reference(
 }
 
 /// Adaptive subdivision on the Cornell box: from the solution at 4 × 4 patches a quad (304
-/// patches, the exact method), the quads whose neighbouring patches differ most, by flux, are cut finer
-/// within 640 patches — the floor (the blocks' shadows and footprints) into 16 × 16, the back
-/// and red walls into 8 × 8 — and solved again. Against the path tracer every room surface is then
-/// within 1 % (measured 0.66 %; 2.4 % before) and the blocks' sides within 7 % (6.2 %, the
-/// short block's side facing the open front, which sees the block's shadow on the floor; 31 %
-/// before).
+/// patches, the exact method), the quads whose neighbouring patches differ most, by flux, are
+/// cut finer within 640 patches — the floor (the blocks' shadows and footprints) into 16 × 16,
+/// the back and red walls into 8 × 8 — and solved again. Against the path tracer every room
+/// surface is then within 1 % (measured 0.66 %; 2.4 % before) and the blocks' sides within 7 %
+/// (6.2 %, the short block's side facing the open front, which sees the block's shadow on the
+/// floor; 31 % before).
 #[test]
 fn adaptive_subdivision_brings_the_cornell_box_to_the_reference() {
     let (reference, spec) = cornell_box_and_reference();

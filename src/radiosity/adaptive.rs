@@ -12,10 +12,11 @@
 //! are creases or the edges of lamps, which no subdivision removes, and do not count; a quad
 //! of one patch has no neighbours within it and is never refined.
 //!
-//! On the Cornell box cut 4 × 4 (304 patches, exact form factors), a budget of 700 cuts the floor into
-//! 16 × 16 patches and the three walls into 8 × 8: every room surface within 0.7 % of the path
-//! tracer and the blocks' sides within 5.9 %, against 2.4 % and 31 % before, in less time than
-//! a uniform subdivision of 8 (0.6 % and 16 %, 1,216 patches).
+//! On the Cornell box cut 4 × 4 (304 patches, exact form factors), a budget of 700 cuts the
+//! floor into 16 × 16 patches and the three walls into 8 × 8: every room surface within 0.7 %
+//! of the path tracer and the blocks' sides within 5.9 %, against 2.4 % and 31 % before, in less
+//! time than a uniform subdivision of 8 (0.6 % and 16 %, 1,216 patches). The shipped Cornell box
+//! is cut by hand from this analysis (the book's "The Cornell box as shipped").
 
 use super::Room;
 
@@ -157,8 +158,8 @@ impl super::RoomSpec {
     ///
     /// ```
     /// use luz::radiosity::RoomSpec;
-    /// let spec = RoomSpec::from_json(r#"{ "subdivision": 2, "quads": [
-    ///   { "corners": [[0,0,0],[2,0,0],[2,2,0],[0,2,0]], "reflectance": 0.5, "subdivision": 8 } ] }"#)?;
+    /// let spec = RoomSpec::from_json(r#"{ "subdivision": 2, "quads": [ { "subdivision": 8,
+    ///   "corners": [[0,0,0],[2,0,0],[2,2,0],[0,2,0]], "reflectance": 0.5 } ] }"#)?;
     /// assert_eq!(spec.build()?.patches.len(), 64);
     /// assert_eq!(spec.uniform(3).build()?.patches.len(), 9);
     /// # Ok::<(), luz::Error>(())

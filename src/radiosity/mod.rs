@@ -164,7 +164,7 @@ pub struct Room {
 /// against 0.01, 0.04 and 0.13 s for the hemicube 64 (one machine, one day; on a day it ran
 /// 2.5 times slower, 0.3, 3 and 19 s). The bound takes in the shipped Cornell box as it is
 /// meshed (1,452 patches, 1.4 s), where the exact method is within 1.9 % of a path tracer on
-/// every surface and the hemicube 64 is 5.5 % off.
+/// every surface and the hemicube 64 is 5.5 % off on the room, 9.4 % on the blocks.
 pub const EXACT_UP_TO: usize = 1500;
 
 /// Samples per side of the grid on which [`Patch::in_room`] is measured: 256 per patch, so a
@@ -495,10 +495,10 @@ impl Room {
     /// [`EXACT_UP_TO`] patches otherwise — and the hemicube of the given resolution for a larger
     /// room with occluders, where the clipping would cost seconds to minutes. On the Cornell box
     /// as shipped (1,452 patches) the exact method puts every surface within 1.9 % of a path
-    /// tracer where the hemicube 64 is 5.5 % off, in 1.4 s; at 4 × 4 patches a quad (304) it
-    /// puts the floor within 0.9 % where the hemicube 64 is 3.3 % off. Both settings are
-    /// checked, whichever is chosen. Errors: an order outside 1–8, a resolution that is odd or
-    /// outside 2–4096.
+    /// tracer where the hemicube 64 is 5.5 % off (9.4 % on the blocks), in 1.4 s; at 4 × 4
+    /// patches a quad (304) it puts the floor within 0.9 % where the hemicube 64 is 3.3 % off.
+    /// Both settings are checked, whichever is chosen. Errors: an order outside 1–8, a
+    /// resolution that is odd or outside 2–4096.
     ///
     /// ```
     /// use luz::radiosity::{FormFactorMethod, RoomSpec};
