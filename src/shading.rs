@@ -131,6 +131,46 @@ pub fn phong_normal(weights: DVec3, normals: [DVec3; 3]) -> Result<DVec3> {
     })
 }
 
+/// The point that rays leaving a Phong-shaded triangle start from, moved out of the flat
+/// triangle to the curved surface its vertex normals describe (Hanika, "Hacking the Shadow
+/// Terminator", *Ray Tracing Gems II*, 2021): P′ = P − Σᵢ λᵢ min(0, (P − Aᵢ)·N̂ᵢ) N̂ᵢ, with
+/// λ the barycentric coordinates of P on the triangle (A₀, A₁, A₂) and N̂ᵢ the unit vertex
+/// normals on the side the ray leaves by. Each term lifts P onto the tangent plane at a
+/// vertex where P lies below it; P never moves inwards, and P′ = P where the normals are the
+/// face's own (a flat triangle). Why: shaded by its interpolated normal, a coarse mesh is
+/// lit as if it were curved, but a shadow ray from the flat triangle towards a light low over
+/// that curved surface meets the next triangle and shadows its own point — the blotches along
+/// the shadow terminator (§6.6, §6.8). Units: those of the vertices. Errors: a zero normal.
+///
+/// ```
+/// use luz::shading::curved_surface_point;
+/// use glam::DVec3;
+/// // Three points of the unit sphere with its normals there, the radial ones.
+/// let a = [DVec3::X, DVec3::Y, DVec3::Z];
+/// let w = DVec3::splat(1.0 / 3.0);
+/// let p = (a[0] + a[1] + a[2]) / 3.0; // the centroid, 1/√3 from the centre
+/// let q = curved_surface_point(p, w, a, a)?;
+/// assert!((q.length() - 1.0).abs() < 0.5 * (p.length() - 1.0).abs()); // nearer the sphere
+/// assert!((q - p).normalize().dot(p.normalize()) > 0.999); // moved out, along the radius
+/// // A flat triangle (every normal the face's): P stays where it is, to rounding.
+/// assert!((curved_surface_point(p, w, a, [DVec3::ONE; 3])? - p).length() < 1e-15);
+/// # Ok::<(), luz::Error>(())
+/// ```
+pub fn curved_surface_point(
+    p: DVec3,
+    weights: DVec3,
+    vertices: [DVec3; 3],
+    normals: [DVec3; 3],
+) -> Result<DVec3> {
+    let names = ["N_a", "N_b", "N_c"];
+    let mut lift = DVec3::ZERO;
+    for k in 0..3 {
+        let n = unit(names[k], normals[k])?;
+        lift += weights[k] * (p - vertices[k]).dot(n).min(0.0) * n;
+    }
+    Ok(p - lift)
+}
+
 /// The direction of the scanlines in a scanline interpolation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]

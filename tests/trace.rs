@@ -535,3 +535,79 @@ fn the_gallery_images_are_what_the_code_renders() {
         }
     }
 }
+
+/// A coarse sphere of flat triangles with the sphere's normals at its vertices (Phong-shaded)
+/// against the sphere itself, lit from the side. Shaded by the interpolated normal the mesh is
+/// lit as if it were round, but a shadow ray from the flat triangle towards a light low over
+/// the round surface meets the next triangle: along the terminator, points that the sphere
+/// shows lit come out black (the "shadow terminator" blotches). Rays that leave a smooth
+/// triangle start from the point lifted to the curved surface (`Surface::leaving_point`), and
+/// no pixel the sphere shows lit is black on the mesh; from the flat triangle, 6 of its 219 lit
+/// pixels were (64 × 48, 12 × 6 facets).
+#[test]
+fn a_coarse_smooth_mesh_does_not_shadow_itself_along_the_terminator() {
+    use std::collections::BTreeMap;
+    use std::f64::consts::PI;
+    use std::fmt::Write;
+    // A UV sphere of radius 1: 12 segments around, 6 rings, normals radial.
+    let (segments, rings) = (12, 6);
+    let mut obj = String::new();
+    for r in 0..=rings {
+        let theta = PI * r as f64 / rings as f64;
+        for s in 0..segments {
+            let phi = 2.0 * PI * s as f64 / segments as f64;
+            let (x, y, z) = (
+                theta.sin() * phi.cos(),
+                theta.cos(),
+                theta.sin() * phi.sin(),
+            );
+            writeln!(obj, "v {x} {y} {z}\nvn {x} {y} {z}").unwrap();
+        }
+    }
+    let at = |r: usize, s: usize| r * segments + s % segments + 1;
+    for r in 0..rings {
+        for s in 0..segments {
+            let (a, b, c, d) = (at(r, s), at(r, s + 1), at(r + 1, s + 1), at(r + 1, s));
+            if r > 0 {
+                writeln!(obj, "f {a}//{a} {b}//{b} {c}//{c}").unwrap();
+            }
+            if r + 1 < rings {
+                writeln!(obj, "f {a}//{a} {c}//{c} {d}//{d}").unwrap();
+            }
+        }
+    }
+    let with = |object: serde_json::Value| {
+        json!({ "camera": camera([0.0, 0.0, 4.0], [0.0, 0.0, 0.0]), "background": 0.5,
+            "ambient": 0.0, "max_depth": 0,
+            "materials": { "m": { "color": 1.0, "kd": 1.0 } },
+            "lights": [ { "type": "distant", "direction": [-1.0, -0.2, 0.1], "intensity": 1 } ],
+            "objects": [ object ] })
+    };
+    let mesh = SceneSpec::from_json(
+        &with(json!({ "type": "mesh", "obj": "ball.obj", "material": "m" })).to_string(),
+    )
+    .unwrap()
+    .build_with_meshes(&BTreeMap::from([("ball.obj".into(), obj)]))
+    .unwrap();
+    let sphere = scene(with(
+        json!({ "type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m" }),
+    ));
+    let (m, s) = (render(&mesh), render(&sphere));
+    let (w, h) = (64, 48);
+    let mut lit = 0;
+    let mut black = 0;
+    for y in 0..h {
+        for x in 0..w {
+            let (pm, ps) = (m.pixel(x, y)[0], s.pixel(x, y)[0]);
+            if ps > 0.05 && ps != 0.5 {
+                lit += 1;
+                black += usize::from(pm == 0.0);
+            }
+        }
+    }
+    assert!(lit > 100, "{lit} lit pixels on the sphere");
+    assert_eq!(
+        black, 0,
+        "{black} of {lit} pixels lit on the sphere are black on the mesh"
+    );
+}

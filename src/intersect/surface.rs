@@ -103,6 +103,32 @@ impl Surface {
         Hit::new(ray, t, outward).ok()
     }
 
+    /// Where rays that leave a hit at `point` on the side of `normal` (the hit's normal, facing
+    /// the incoming ray) start from, before [`super::spawn_ray`]'s offset: for a Phong-shaded
+    /// triangle the point lifted to the curved surface of its vertex normals
+    /// ([`crate::shading::curved_surface_point`], which keeps shadow rays from meeting the
+    /// neighbouring triangles along the shadow terminator), `point` itself for every other
+    /// surface.
+    ///
+    /// ```
+    /// use luz::intersect::surface::Surface;
+    /// use glam::DVec3;
+    /// let a = [DVec3::X, DVec3::Y, DVec3::Z];
+    /// let p = (a[0] + a[1] + a[2]) / 3.0;
+    /// let out = p.normalize();
+    /// let lifted = Surface::SmoothTriangle(a, a).leaving_point(p, out);
+    /// assert!(lifted.length() > p.length()); // out towards the unit sphere
+    /// assert_eq!(Surface::Triangle(a).leaving_point(p, out), p);
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn leaving_point(&self, point: DVec3, normal: DVec3) -> DVec3 {
+        match self {
+            Surface::SmoothTriangle(v, n) => lifted_point(point, normal, v, n),
+            _ => point,
+        }
+    }
+
     /// The nearest hit in `range` with its record: point, normal facing the ray, side.
     ///
     /// ```
@@ -203,4 +229,19 @@ impl Surface {
             hi: b.hi + pad,
         })
     }
+}
+
+/// [`Surface::leaving_point`] on a Phong-shaded triangle (vertices `v`, vertex normals `n`):
+/// kept out of line, so the test for the other surfaces stays a branch.
+#[inline(never)]
+fn lifted_point(point: DVec3, normal: DVec3, v: &[DVec3; 3], n: &[DVec3; 3]) -> DVec3 {
+    // The vertex normals turned, as the hit's normal was, to the side the rays leave by.
+    let side = if (n[0] + n[1] + n[2]).dot(normal) < 0.0 {
+        -1.0
+    } else {
+        1.0
+    };
+    crate::shading::barycentric(point, v[0], v[1], v[2])
+        .and_then(|w| crate::shading::curved_surface_point(point, w, *v, n.map(|x| side * x)))
+        .unwrap_or(point)
 }

@@ -14,7 +14,10 @@
 //! A shadow ray through transparent objects carries the product of their transparencies (light
 //! passes, unbent: a simplification); an opaque object blocks it. A secondary ray starts at
 //! the hit point moved off the surface along the normal, to the side it leaves by, by
-//! 1e-7 (1 + |P|∞): never a bare epsilon on t, so surfaces do not shadow themselves.
+//! 1e-7 (1 + |P|∞): never a bare epsilon on t, so surfaces do not shadow themselves. On a
+//! Phong-shaded triangle the shadow and reflected rays start from the point lifted to the
+//! curved surface its vertex normals describe ([`Surface::leaving_point`]), so that a shadow
+//! ray towards a light low over that surface does not meet the next triangle.
 //!
 //! Pixels are sampled on an S × S stratified grid (jitter from a SplitMix64 stream seeded by the
 //! pixel's index), so the image does not depend on how rows are shared among threads.
@@ -99,6 +102,10 @@ struct SurfaceHit {
     point: DVec3,
     /// Unit normal facing the incoming ray.
     normal: DVec3,
+    /// Where the rays that leave on the normal's side (shadow, reflected) start from, before
+    /// `spawn_ray`'s offset: `point`, or on a Phong-shaded triangle the point lifted to the
+    /// curved surface ([`Surface::leaving_point`]).
+    leaving: DVec3,
     front_face: bool,
     object: usize,
     material: usize,
@@ -184,6 +191,7 @@ impl Scene {
             t: hit.t,
             point: hit.point,
             normal: hit.normal,
+            leaving: o.surface.leaving_point(hit.point, hit.normal),
             front_face: hit.front_face,
             object: k,
             material,
@@ -331,7 +339,7 @@ impl Scene {
                 return;
             }
             counts.shadow += 1;
-            let shadow = spawn_ray(hit.point, n, inc.to_light);
+            let shadow = spawn_ray(hit.leaving, n, inc.to_light);
             let reach = inc.distance.map_or(f64::INFINITY, |dist| dist);
             let through = self.transmission(&shadow, reach);
             if through == 0.0 {
@@ -408,7 +416,7 @@ impl Scene {
             }
             if let (true, Ok(rd)) = (kr > 0.0, optics::reflect(d, n)) {
                 counts.reflected += 1;
-                let r = spawn_ray(hit.point, n, rd);
+                let r = spawn_ray(hit.leaving, n, rd);
                 rec.record(
                     depth + 1,
                     Event::Reflected {
