@@ -90,6 +90,28 @@ fn contour_integral_is_exact_for_a_point() {
         point_polygon(DVec3::ZERO, DVec3::Z, &upper).unwrap(),
         epsilon = 1e-15
     );
+    // Polygons of any size are clipped (up to 8 vertices on the stack, more in a vector): the
+    // square with each edge cut into k pieces is the same square, and the same wall clipped.
+    let cut = |q: &[DVec3], k: usize| -> Vec<DVec3> {
+        (0..q.len())
+            .flat_map(|e| {
+                let (a, b) = (q[e], q[(e + 1) % q.len()]);
+                (0..k).map(move |i| a + (b - a) * (i as f64 / k as f64))
+            })
+            .collect()
+    };
+    for k in [2, 3, 7] {
+        assert_abs_diff_eq!(
+            point_polygon(DVec3::ZERO, DVec3::Z, &cut(&square(0.5, 1.0), k)).unwrap(),
+            F_POINT_SQUARE,
+            epsilon = 1e-15
+        );
+        assert_abs_diff_eq!(
+            point_polygon(DVec3::ZERO, DVec3::Z, &cut(&wall, k)).unwrap(),
+            point_polygon(DVec3::ZERO, DVec3::Z, &upper).unwrap(),
+            epsilon = 1e-15
+        );
+    }
 }
 
 fn unit_square_z(z: f64, up: bool) -> [DVec3; 4] {

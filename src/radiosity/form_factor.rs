@@ -107,19 +107,29 @@ pub fn perpendicular_rectangles(h: f64, w: f64, l: f64) -> Result<f64> {
 /// the tangent plane of a differential area at p.
 pub(crate) fn clip_above(polygon: &[DVec3], p: DVec3, n: DVec3) -> Vec<DVec3> {
     let mut out = Vec::with_capacity(polygon.len() + 2);
+    clip_above_each(polygon, p, n, |v| out.push(v));
+    out
+}
+
+/// [`clip_above`]'s vertices, in order, to `keep`: for a caller with its own buffer.
+#[inline(always)]
+fn clip_above_each(polygon: &[DVec3], p: DVec3, n: DVec3, mut keep: impl FnMut(DVec3)) {
     let k = polygon.len();
     for i in 0..k {
         let (a, b) = (polygon[i], polygon[(i + 1) % k]);
         let (da, db) = (n.dot(a - p), n.dot(b - p));
         if da >= 0.0 {
-            out.push(a);
+            keep(a);
         }
         if (da >= 0.0) != (db >= 0.0) {
-            out.push(a + (b - a) * (da / (da - db)));
+            keep(a + (b - a) * (da / (da - db)));
         }
     }
-    out
 }
+
+/// The most vertices [`point_polygon`] clips on the stack: each edge gives at most two, so a
+/// polygon of up to 8 vertices (a larger one is clipped into a vector).
+const STACK_VERTICES: usize = 16;
 
 /// The form factor from a differential area at `point` with unit normal `normal` to a planar
 /// polygon, by the contour integral (Lambert; Hottel and Sarofim; Baum, Rushmeier and Winget
@@ -147,7 +157,19 @@ pub fn point_polygon(point: DVec3, normal: DVec3, polygon: &[DVec3]) -> Result<f
         });
     }
     let n = crate::error::unit("normal", normal)?;
-    let clipped = clip_above(polygon, point, n);
+    let mut stack = [DVec3::ZERO; STACK_VERTICES];
+    let heap;
+    let clipped: &[DVec3] = if 2 * polygon.len() <= STACK_VERTICES {
+        let mut m = 0;
+        clip_above_each(polygon, point, n, |v| {
+            stack[m] = v;
+            m += 1;
+        });
+        &stack[..m]
+    } else {
+        heap = clip_above(polygon, point, n);
+        &heap
+    };
     if clipped.len() < 3 {
         return Ok(0.0);
     }

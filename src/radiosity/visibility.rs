@@ -290,28 +290,16 @@ impl Occluders {
         }
     }
 
-    /// Whether occluder k can hide part of patch `to` (unit normal nj) from the point p (unit
-    /// normal n): false when all its corners lie below p's plane, or beyond the emitter's
-    /// plane, or outside one of the planes through p and the emitter's edges — then it lies
-    /// outside the pyramid from p to the emitter, where every segment from p to the emitter
-    /// runs.
-    fn may_hide(&self, k: usize, p: DVec3, n: DVec3, (to, nj): (&[DVec3; 4], DVec3)) -> bool {
+    /// Whether occluder k can hide part of the emitter from the point whose `pyramid` this is:
+    /// false when all its corners lie outside one of the pyramid's faces (below the point's
+    /// plane, beyond the emitter's plane, or outside a plane through the point and an edge of
+    /// the emitter) — where no segment from the point to the emitter runs.
+    fn may_hide(&self, k: usize, pyramid: &[(DVec3, DVec3); 6]) -> bool {
         let o = &self.occluders[k];
         let tol = self.tolerance;
-        let outside =
-            |normal: DVec3, on: DVec3| o.corners.iter().all(|c| normal.dot(*c - on) < tol);
-        if outside(n, p) {
-            return false;
-        }
-        let toward_p = if nj.dot(p - to[0]) > 0.0 { nj } else { -nj };
-        if outside(toward_p, to[0]) {
-            return false;
-        }
-        let centre = (to[0] + to[1] + to[2] + to[3]) / 4.0;
-        !(0..4).any(|e| {
-            let m = (to[e] - p).cross(to[(e + 1) % 4] - p);
-            outside(if m.dot(centre - p) < 0.0 { -m } else { m }, p)
-        })
+        !pyramid
+            .iter()
+            .any(|&(normal, on)| o.corners.iter().all(|c| normal.dot(*c - on) < tol))
     }
 
     /// F_{dp→V}: the form factor from the point p (unit normal n) to the part V of patch `to`
@@ -325,9 +313,13 @@ impl Occluders {
         (to, nj): (&[DVec3; 4], DVec3),
         candidates: &[usize],
     ) -> Result<f64> {
+        if candidates.is_empty() {
+            return form_factor::point_polygon(p, n, to);
+        }
+        let pyramid = pyramid(p, n, (to, nj));
         let mut hiding = candidates
             .iter()
-            .filter(|&&k| self.may_hide(k, p, n, (to, nj)))
+            .filter(|&&k| self.may_hide(k, &pyramid))
             .peekable();
         if hiding.peek().is_none() {
             return form_factor::point_polygon(p, n, to);
@@ -387,6 +379,27 @@ impl Occluders {
         }
         out
     }
+}
+
+/// The faces of the pyramid from the point p (unit normal n) to the patch `to` (unit normal
+/// nj), inside which every segment from p to the patch runs, as (outward normal, a point on the
+/// face): p's own plane, the patch's plane, and the four planes through p and its edges.
+/// Computed once per point and patch, for all the occluders [`Occluders::may_hide`] tests.
+fn pyramid(p: DVec3, n: DVec3, (to, nj): (&[DVec3; 4], DVec3)) -> [(DVec3, DVec3); 6] {
+    let toward_p = if nj.dot(p - to[0]) > 0.0 { nj } else { -nj };
+    let centre = (to[0] + to[1] + to[2] + to[3]) / 4.0;
+    let edge = |e: usize| {
+        let m = (to[e] - p).cross(to[(e + 1) % 4] - p);
+        (if m.dot(centre - p) < 0.0 { -m } else { m }, p)
+    };
+    [
+        (n, p),
+        (toward_p, to[0]),
+        edge(0),
+        edge(1),
+        edge(2),
+        edge(3),
+    ]
 }
 
 /// F_ij from patch `from` (receiver, quad `from_quad`) to patch `to` (emitter), with what the
