@@ -302,16 +302,45 @@ impl Occluders {
             .any(|&(normal, on)| o.corners.iter().all(|c| normal.dot(*c - on) < tol))
     }
 
+    /// The shadow of every occluder from the point p ([`Occluders::shadow`]), by position: what
+    /// [`Occluders::point_to_seen`] clips with, computed once per point for every emitter.
+    fn shadows_from(&self, p: DVec3) -> Vec<Option<Shadow>> {
+        (0..self.occluders.len())
+            .map(|k| self.shadow(k, p))
+            .collect()
+    }
+
+    /// The shadow of occluder k from the point p, as its five half-spaces (a point on the
+    /// boundary, the inward normal): beyond the occluder's plane, and inside the planes through
+    /// p and its edges. `None` when p is on the occluder's plane: it hides nothing from p.
+    fn shadow(&self, k: usize, p: DVec3) -> Option<Shadow> {
+        let o = &self.occluders[k];
+        let sp = o.normal.dot(p) - o.offset;
+        if sp.abs() <= self.tolerance {
+            return None;
+        }
+        let centre = (o.corners[0] + o.corners[1] + o.corners[2] + o.corners[3]) / 4.0;
+        let mut planes = [(o.corners[0], -o.normal * sp.signum()); 5];
+        for e in 0..4 {
+            let (a, b) = (o.corners[e], o.corners[(e + 1) % 4]);
+            let m = (a - p).cross(b - p);
+            planes[e + 1] = (p, if m.dot(centre - p) < 0.0 { -m } else { m });
+        }
+        Some(planes)
+    }
+
     /// F_{dp→V}: the form factor from the point p (unit normal n) to the part V of patch `to`
     /// (unit normal nj) that the occluders among `candidates` ([`Occluders::between`]) leave
-    /// it — the patch minus each one's shadow from p, in convex pieces, each by the contour
-    /// integral. The patch's orientation is not looked at (the caller decides what a back lights).
+    /// it — the patch minus each one's shadow from p (`shadows`, from
+    /// [`Occluders::shadows_from`]), in convex pieces, each by the contour integral. The patch's
+    /// orientation is not looked at (the caller decides what a back lights).
     fn point_to_seen(
         &self,
         p: DVec3,
         n: DVec3,
         (to, nj): (&[DVec3; 4], DVec3),
         candidates: &[usize],
+        shadows: &[Option<Shadow>],
     ) -> Result<f64> {
         if candidates.is_empty() {
             return form_factor::point_polygon(p, n, to);
@@ -326,7 +355,9 @@ impl Occluders {
         }
         let mut seen = vec![to.to_vec()];
         for &k in hiding {
-            seen = self.unshadowed(k, p, seen);
+            if let Some(shadow) = &shadows[k] {
+                seen = unshadowed(shadow, seen);
+            }
         }
         let mut f = 0.0;
         for piece in &seen {
@@ -334,51 +365,41 @@ impl Occluders {
         }
         Ok(f)
     }
+}
 
-    /// The convex pieces of `pieces` that occluder k does not hide from the point p: each
-    /// piece minus the shadow of k from p, the region beyond k's plane inside the planes
-    /// through p and k's edges (five half-spaces; the part outside the first, then of the
-    /// rest outside the second, and so on, are kept).
-    fn unshadowed(&self, k: usize, p: DVec3, pieces: Vec<Vec<DVec3>>) -> Vec<Vec<DVec3>> {
-        let o = &self.occluders[k];
-        let sp = o.normal.dot(p) - o.offset;
-        if sp.abs() <= self.tolerance {
-            return pieces; // p on the occluder's plane: it hides nothing from p
-        }
-        // The shadow's half-spaces (a point on the boundary, the inward normal).
-        let centre = (o.corners[0] + o.corners[1] + o.corners[2] + o.corners[3]) / 4.0;
-        let mut planes = [(o.corners[0], -o.normal * sp.signum()); 5];
-        for e in 0..4 {
-            let (a, b) = (o.corners[e], o.corners[(e + 1) % 4]);
-            let m = (a - p).cross(b - p);
-            planes[e + 1] = (p, if m.dot(centre - p) < 0.0 { -m } else { m });
-        }
-        let mut out = Vec::new();
-        'pieces: for piece in pieces {
-            let mut rest = piece;
-            for &(on, inward) in &planes {
-                let (mut ins, mut outs) = (false, false);
-                for v in &rest {
-                    let d = inward.dot(*v - on);
-                    ins |= d > 0.0;
-                    outs |= d < 0.0;
+/// An occluder's shadow from a point: five half-spaces, (a point on the boundary, the inward
+/// normal) — see [`Occluders::shadow`].
+type Shadow = [(DVec3, DVec3); 5];
+
+/// The convex pieces of `pieces` that a `shadow` does not cover: each piece minus the shadow
+/// (the part outside its first half-space, then of the rest the part outside the second, and
+/// so on, are kept).
+fn unshadowed(shadow: &Shadow, pieces: Vec<Vec<DVec3>>) -> Vec<Vec<DVec3>> {
+    let mut out = Vec::new();
+    'pieces: for piece in pieces {
+        let mut rest = piece;
+        for &(on, inward) in shadow {
+            let (mut ins, mut outs) = (false, false);
+            for v in &rest {
+                let d = inward.dot(*v - on);
+                ins |= d > 0.0;
+                outs |= d < 0.0;
+            }
+            match (ins, outs) {
+                (true, false) => continue, // wholly inside this half-space
+                (false, _) => {
+                    out.push(rest); // wholly outside: the shadow misses it
+                    continue 'pieces;
                 }
-                match (ins, outs) {
-                    (true, false) => continue, // wholly inside this half-space
-                    (false, _) => {
-                        out.push(rest); // wholly outside: the shadow misses it
-                        continue 'pieces;
-                    }
-                    (true, true) => {
-                        out.push(clip_above(&rest, on, -inward));
-                        rest = clip_above(&rest, on, inward);
-                    }
+                (true, true) => {
+                    out.push(clip_above(&rest, on, -inward));
+                    rest = clip_above(&rest, on, inward);
                 }
             }
-            // What is left of `rest` is inside every half-space: hidden.
         }
-        out
+        // What is left of `rest` is inside every half-space: hidden.
     }
+    out
 }
 
 /// The faces of the pyramid from the point p (unit normal n) to the patch `to` (unit normal
@@ -441,7 +462,8 @@ pub fn visible_patch_to_patch(
     let mut sum = 0.0;
     for &(p, w) in &receiver {
         if nj.dot(p - to[0]) > 0.0 {
-            sum += w * occluders.point_to_seen(p, ni, (to, nj), &candidates)?;
+            let shadows = occluders.shadows_from(p);
+            sum += w * occluders.point_to_seen(p, ni, (to, nj), &candidates, &shadows)?;
         } // else the emitter's back: it lights nothing
     }
     Ok(sum / area)
@@ -512,6 +534,11 @@ pub fn visible_row(
         .map(|(c, _)| quad_normal(c))
         .collect::<Result<Vec<_>>>()?;
     let receiver = quad_rule(from, order.clamp(1, 8));
+    // Each occluder's shadow from each of the rule's points, for every emitter.
+    let shadows: Vec<Vec<Option<Shadow>>> = receiver
+        .iter()
+        .map(|&(p, _)| occluders.shadows_from(p))
+        .collect();
     // seen[k·n + j]: F from the rule's point k to the part of patch j it sees (front only).
     let mut seen = vec![0.0; receiver.len() * n];
     let mut candidates = Vec::new();
@@ -522,7 +549,8 @@ pub fn visible_row(
         occluders.between((from, from_quad), (to, *to_quad), &mut candidates);
         for (k, &(p, _)) in receiver.iter().enumerate() {
             if nj.dot(p - to[0]) > 0.0 {
-                seen[k * n + j] = occluders.point_to_seen(p, ni, (to, *nj), &candidates)?;
+                seen[k * n + j] =
+                    occluders.point_to_seen(p, ni, (to, *nj), &candidates, &shadows[k])?;
             }
         }
     }
