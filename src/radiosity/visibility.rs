@@ -403,7 +403,7 @@ fn unshadowed(shadow: &Shadow, pieces: Vec<Vec<DVec3>>) -> Vec<Vec<DVec3>> {
 }
 
 /// The faces of the pyramid from the point p (unit normal n) to the patch `to` (unit normal
-/// nj), inside which every segment from p to the patch runs, as (outward normal, a point on the
+/// nj), inside which every segment from p to the patch runs, as (inward normal, a point on the
 /// face): p's own plane, the patch's plane, and the four planes through p and its edges.
 /// Computed once per point and patch, for all the occluders [`Occluders::may_hide`] tests.
 fn pyramid(p: DVec3, n: DVec3, (to, nj): (&[DVec3; 4], DVec3)) -> [(DVec3, DVec3); 6] {
@@ -462,7 +462,11 @@ pub fn visible_patch_to_patch(
     let mut sum = 0.0;
     for &(p, w) in &receiver {
         if nj.dot(p - to[0]) > 0.0 {
-            let shadows = occluders.shadows_from(p);
+            let shadows = if candidates.is_empty() {
+                Vec::new() // nothing in the way: point_to_seen clips nothing
+            } else {
+                occluders.shadows_from(p)
+            };
             sum += w * occluders.point_to_seen(p, ni, (to, nj), &candidates, &shadows)?;
         } // else the emitter's back: it lights nothing
     }
