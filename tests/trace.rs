@@ -593,7 +593,7 @@ fn a_coarse_smooth_mesh_does_not_shadow_itself_along_the_terminator() {
         json!({ "type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m" }),
     ));
     let (m, s) = (render(&mesh), render(&sphere));
-    let (w, h) = (64, 48);
+    let (w, h) = (s.width(), s.height());
     let mut lit = 0;
     let mut black = 0;
     for y in 0..h {

@@ -299,7 +299,7 @@ impl Occluders {
         let tol = self.tolerance;
         !pyramid
             .iter()
-            .any(|&(normal, on)| o.corners.iter().all(|c| normal.dot(*c - on) < tol))
+            .any(|&(on, inward)| o.corners.iter().all(|c| inward.dot(*c - on) < tol))
     }
 
     /// The shadow of every occluder from the point p ([`Occluders::shadow`]), by position: what
@@ -322,9 +322,7 @@ impl Occluders {
         let centre = (o.corners[0] + o.corners[1] + o.corners[2] + o.corners[3]) / 4.0;
         let mut planes = [(o.corners[0], -o.normal * sp.signum()); 5];
         for e in 0..4 {
-            let (a, b) = (o.corners[e], o.corners[(e + 1) % 4]);
-            let m = (a - p).cross(b - p);
-            planes[e + 1] = (p, if m.dot(centre - p) < 0.0 { -m } else { m });
+            planes[e + 1] = (p, toward(p, (o.corners[e], o.corners[(e + 1) % 4]), centre));
         }
         Some(planes)
     }
@@ -402,20 +400,25 @@ fn unshadowed(shadow: &Shadow, pieces: Vec<Vec<DVec3>>) -> Vec<Vec<DVec3>> {
     out
 }
 
+/// The normal of the plane through p and the edge (a, b), turned towards `centre`: a face of
+/// the pyramid from p over a quad whose centre that is (an emitter's, or an occluder's shadow).
+fn toward(p: DVec3, (a, b): (DVec3, DVec3), centre: DVec3) -> DVec3 {
+    let m = (a - p).cross(b - p);
+    if m.dot(centre - p) < 0.0 { -m } else { m }
+}
+
 /// The faces of the pyramid from the point p (unit normal n) to the patch `to` (unit normal
-/// nj), inside which every segment from p to the patch runs, as (inward normal, a point on the
-/// face): p's own plane, the patch's plane, and the four planes through p and its edges.
-/// Computed once per point and patch, for all the occluders [`Occluders::may_hide`] tests.
+/// nj), inside which every segment from p to the patch runs, as (a point on the face, inward
+/// normal), as a [`Shadow`]'s are: p's own plane, the patch's plane, and the four planes
+/// through p and its edges. Computed once per point and patch, for all the occluders
+/// [`Occluders::may_hide`] tests.
 fn pyramid(p: DVec3, n: DVec3, (to, nj): (&[DVec3; 4], DVec3)) -> [(DVec3, DVec3); 6] {
     let toward_p = if nj.dot(p - to[0]) > 0.0 { nj } else { -nj };
     let centre = (to[0] + to[1] + to[2] + to[3]) / 4.0;
-    let edge = |e: usize| {
-        let m = (to[e] - p).cross(to[(e + 1) % 4] - p);
-        (if m.dot(centre - p) < 0.0 { -m } else { m }, p)
-    };
+    let edge = |e: usize| (p, toward(p, (to[e], to[(e + 1) % 4]), centre));
     [
-        (n, p),
-        (toward_p, to[0]),
+        (p, n),
+        (to[0], toward_p),
         edge(0),
         edge(1),
         edge(2),
