@@ -290,4 +290,44 @@ impl PrimaryRays {
             direction: (self.forward + sx * self.right + sy * self.up).normalize(),
         }
     }
+
+    /// The rays through the pixel centres of image row `y`, (x + ½, y + ½) for x = 0, 1, …,
+    /// into `out` (one per element): [`PrimaryRays::ray`]'s rays bit for bit, but eight at a
+    /// time, so that their square roots and divisions run side by side instead of each waiting
+    /// on the last.
+    ///
+    /// ```
+    /// # use luz::camera::Camera; use luz::intersect::Ray; use glam::DVec3;
+    /// let c = Camera::new(DVec3::new(0.0, 0.0, 5.0), DVec3::ZERO, DVec3::Y, 60.0, 11, 6)?;
+    /// let g = c.rays();
+    /// let mut row = vec![Ray { origin: DVec3::ZERO, direction: DVec3::Z }; 11];
+    /// g.row(4, &mut row);
+    /// for (x, r) in row.iter().enumerate() {
+    ///     assert_eq!(*r, g.ray(x as f64 + 0.5, 4.5));
+    /// }
+    /// # Ok::<(), luz::Error>(())
+    /// ```
+    pub fn row(&self, y: usize, out: &mut [Ray]) {
+        const LANES: usize = 8;
+        let sy = 1.0 - (y as f64 + 0.5) * self.inv_h;
+        for (c, chunk) in out.chunks_mut(LANES).enumerate() {
+            let (mut dx, mut dy, mut dz) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+            for i in 0..LANES {
+                let px = (c * LANES + i) as f64 + 0.5;
+                let d = self.forward + (px * self.inv_w - 1.0) * self.right + sy * self.up;
+                (dx[i], dy[i], dz[i]) = (d.x, d.y, d.z);
+            }
+            // glam's normalize: d · (1 / √(d·d)), d·d summed x, y, z.
+            let mut k = [0.0; LANES];
+            for i in 0..LANES {
+                k[i] = 1.0 / (dx[i] * dx[i] + dy[i] * dy[i] + dz[i] * dz[i]).sqrt();
+            }
+            for (i, r) in chunk.iter_mut().enumerate() {
+                *r = Ray {
+                    origin: self.origin,
+                    direction: DVec3::new(dx[i] * k[i], dy[i] * k[i], dz[i] * k[i]),
+                };
+            }
+        }
+    }
 }

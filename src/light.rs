@@ -99,6 +99,7 @@ impl Attenuation {
 
     /// [`Attenuation::factor`] for coefficients validated when the light was made, at d > 0:
     /// what a light's `incidence` uses, without validating again on every call.
+    #[inline]
     fn factor_of_valid(&self, d: f64) -> f64 {
         match *self {
             Attenuation::None => 1.0,
@@ -189,6 +190,7 @@ impl DistantLight {
     /// assert_eq!((inc.to_light, inc.intensity, inc.attenuation), (DVec3::Y, 0.8, 1.0));
     /// # Ok::<(), luz::Error>(())
     /// ```
+    #[inline]
     pub fn incidence(&self, _point: DVec3) -> Incidence {
         Incidence {
             to_light: -self.direction,
@@ -283,6 +285,7 @@ impl PointLight {
     /// # Ok::<(), luz::Error>(())
     /// ```
     /// Errors: the point at the source itself (no direction).
+    #[inline]
     pub fn incidence(&self, point: DVec3) -> Result<Incidence> {
         let (to_light, d) = direction_and_distance(self.position, point)?;
         // Validated by `new`; d > 0 and finite by `direction_and_distance`.
@@ -437,6 +440,7 @@ impl SpotLight {
     /// # Ok::<(), luz::Error>(())
     /// ```
     /// Errors: the point at the source.
+    #[inline]
     pub fn incidence(&self, point: DVec3) -> Result<Incidence> {
         let (to_light, d) = direction_and_distance(self.position, point)?;
         let f = self.attenuation.factor_of_valid(d);
@@ -686,11 +690,32 @@ impl Light {
     /// assert_eq!(l.incidence(DVec3::ZERO)?.to_light, DVec3::Z);
     /// # Ok::<(), luz::Error>(())
     /// ```
+    #[inline(always)]
     pub fn incidence(&self, point: DVec3) -> Result<Incidence> {
         match self {
             Light::Distant(l) => Ok(l.incidence(point)),
             Light::Point(l) => l.incidence(point),
             Light::Spot(l) => l.incidence(point),
+        }
+    }
+
+    /// Where the source is: `None` for a distant source, which has no position.
+    ///
+    /// ```
+    /// use luz::light::{Attenuation, DistantLight, Light, PointLight};
+    /// use glam::DVec3;
+    /// let lamp = Light::Point(PointLight::new(DVec3::Y, 4.0, Attenuation::None)?);
+    /// assert_eq!(lamp.position(), Some(DVec3::Y));
+    /// let sun = Light::Distant(DistantLight::new(-DVec3::Y, 1.0)?);
+    /// assert_eq!(sun.position(), None);
+    /// # Ok::<(), luz::Error>(())
+    /// ```
+    #[must_use]
+    pub fn position(&self) -> Option<DVec3> {
+        match self {
+            Light::Distant(_) => None,
+            Light::Point(l) => Some(l.position()),
+            Light::Spot(l) => Some(l.position()),
         }
     }
 }
@@ -711,6 +736,7 @@ fn finite_point(name: &'static str, p: DVec3) -> Result<()> {
 }
 
 /// Unit vector from `point` to `source`, and the distance.
+#[inline]
 fn direction_and_distance(source: DVec3, point: DVec3) -> Result<(DVec3, f64)> {
     let v = source - point;
     let d = v.length();

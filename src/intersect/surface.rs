@@ -187,6 +187,25 @@ impl Surface {
         range.contains(hit.t).then_some(hit)
     }
 
+    /// Whether the surface lies in one plane and its hits carry that plane's normal (a plane, a
+    /// flat triangle): then a ray that [`super::spawn_ray`] starts off one of its points, on
+    /// the side its direction goes to, cannot meet it again, and need not test it. Not a
+    /// Phong-shaded triangle, whose rays leave by its shading normal's side.
+    ///
+    /// ```
+    /// use luz::intersect::{Interval, spawn_ray, surface::Surface};
+    /// use glam::DVec3;
+    /// let floor = Surface::Plane { point: DVec3::ZERO, normal: DVec3::Y, bounds: None };
+    /// assert!(floor.is_flat());
+    /// let up = DVec3::new(0.3, 1.0, 0.0).normalize();
+    /// let ray = spawn_ray(DVec3::new(5.0, 0.0, -2.0), DVec3::Y, up);
+    /// assert_eq!(floor.basic_intersect(&ray, Interval::AHEAD), None); // what skipping it assumes
+    /// ```
+    #[must_use]
+    pub fn is_flat(&self) -> bool {
+        matches!(self, Surface::Plane { .. } | Surface::Triangle(_))
+    }
+
     /// The surface's axis-aligned box, padded by 10⁻⁹ (1 + |corner|∞) so that rounding never
     /// clips the surface; `None` for a plane or an unclipped quadric (unbounded).
     ///

@@ -7,7 +7,7 @@ use crate::error::Result;
 use crate::figure::{Branch, Outline, RayTreePlan, Segment, ray_tree_svg};
 use crate::intersect::surface::Surface;
 use crate::report::{Lang, Solution, Step, Value, Work, formula};
-use crate::trace::scene::{Scene, TraceLight};
+use crate::trace::scene::Scene;
 use glam::DVec3;
 
 /// What the explanation calls an object of this shape.
@@ -417,12 +417,7 @@ impl Scene {
         }
         let mut lights = Vec::new();
         for l in &self.lights {
-            match l {
-                TraceLight::Single(crate::light::Light::Point(p), _) => lights.push(p.position()),
-                TraceLight::Single(crate::light::Light::Spot(p), _) => lights.push(p.position()),
-                TraceLight::Area(points, _) => lights.extend(points.iter().map(|p| p.position())),
-                TraceLight::Single(crate::light::Light::Distant(_), _) => {}
-            }
+            lights.extend(l.sources().iter().filter_map(|s| s.position()));
         }
         let mut tree = Tree {
             lang,

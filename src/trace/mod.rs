@@ -41,7 +41,7 @@ use crate::optics::{self, Refraction};
 use crate::rng::SplitMix64;
 use glam::DVec3;
 use rayon::prelude::*;
-use scene::{Scene, TraceLight};
+use scene::Scene;
 use serde::Serialize;
 
 /// Counts of the rays cast, by kind.
@@ -182,7 +182,9 @@ impl Scene {
     /// checker's where it has one.
     fn record(&self, k: usize, ray: &Ray, t: f64) -> Option<SurfaceHit> {
         let o = &self.objects[k];
-        let hit = o.surface.interaction(ray, t)?;
+        let Some(hit) = &o.surface.interaction(ray, t) else {
+            return None;
+        };
         let material = match &o.checker {
             Some(c) => c.material_at(hit.point, o.material),
             None => o.material,
@@ -244,7 +246,8 @@ impl Scene {
     /// The fraction of light that reaches the end of a shadow ray: 0 behind an opaque object,
     /// the product of the transparencies of the transparent objects in the way otherwise
     /// (they let light through without bending it: a simplification of Whitted's model).
-    fn transmission(&self, ray: &Ray, t_max: f64) -> f64 {
+    /// `from` is the object the ray leaves: not tested if it is flat ([`Surface::is_flat`]).
+    fn transmission(&self, ray: &Ray, t_max: f64, from: usize) -> f64 {
         let mut through = 1.0;
         // Multiplies in object k's transparency; false once the light is blocked.
         let mut met = |k: usize| {
@@ -252,7 +255,8 @@ impl Scene {
             through != 0.0
         };
         let index = &self.index;
-        let hits = |k: usize| self.hit_t(k, ray, t_max).is_some();
+        let skip_from = self.objects[from].surface.is_flat();
+        let hits = |k: usize| !(skip_from && k == from) && self.hit_t(k, ray, t_max).is_some();
         if !index.unbounded.iter().all(|&k| !hits(k) || met(k)) {
             return 0.0;
         }
@@ -283,18 +287,12 @@ impl Scene {
     /// Calls `each` with every light sample at the point: (incidence, colour of the light).
     fn for_each_light(&self, p: DVec3, mut each: impl FnMut(&Incidence, [f64; 3])) {
         for l in &self.lights {
-            match l {
-                TraceLight::Single(light, c) => {
-                    if let Ok(i) = light.incidence(p) {
-                        each(&i, *c);
-                    }
-                }
-                TraceLight::Area(points, c) => {
-                    for pl in points {
-                        if let Ok(i) = pl.incidence(p) {
-                            each(&i, *c);
-                        }
-                    }
+            let colour = l.colour();
+            for source in l.sources() {
+                // One call of `each`, so that it is inlined here, and the incidence borrowed
+                // where it lies: moving it out of the `Result` would copy it through memory.
+                if let Ok(i) = &source.incidence(p) {
+                    each(i, colour);
                 }
             }
         }
@@ -308,7 +306,7 @@ impl Scene {
         counts: &mut RayCounts,
         rec: &mut R,
     ) -> [f64; 3] {
-        let Some(hit) = self.nearest(ray) else {
+        let Some(hit) = &self.nearest(ray) else {
             rec.record(
                 depth,
                 Event::Background {
@@ -341,7 +339,7 @@ impl Scene {
             counts.shadow += 1;
             let shadow = spawn_ray(hit.leaving, n, inc.to_light);
             let reach = inc.distance.map_or(f64::INFINITY, |dist| dist);
-            let through = self.transmission(&shadow, reach);
+            let through = self.transmission(&shadow, reach, hit.object);
             if through == 0.0 {
                 rec.record(
                     depth + 1,
@@ -351,7 +349,7 @@ impl Scene {
                 );
                 return;
             }
-            let Ok(c) = local::incidence_contribution(&m.local, inc, n, v, m.model) else {
+            let Ok(c) = &local::incidence_contribution(&m.local, inc, n, v, m.model) else {
                 return;
             };
             let term = scale(
@@ -458,19 +456,16 @@ impl Scene {
         self.trace(&rays.ray(px, py), 0, max_depth, counts, &mut ())
     }
 
-    fn pixel(
+    /// Pixel (x, y) from its S × S jittered samples, S ≥ 2 (one sample per pixel goes through
+    /// [`crate::camera::PrimaryRays::row`], a row at a time).
+    fn jittered_pixel(
         &self,
         rays: &crate::camera::PrimaryRays,
-        x: usize,
-        y: usize,
-        opts: &RenderOptions,
+        (x, y): (usize, usize),
+        s: usize,
         max_depth: usize,
         counts: &mut RayCounts,
     ) -> [f64; 3] {
-        let s = opts.samples.max(1);
-        if s == 1 {
-            return self.sample(rays, x as f64 + 0.5, y as f64 + 0.5, max_depth, counts);
-        }
         let mut rng = SplitMix64((y * self.camera.width + x) as u64);
         let mut sum = [0.0; 3];
         for j in 0..s {
@@ -512,14 +507,7 @@ impl Scene {
             0.0
         };
         let tree: f64 = (0..=depth).map(|k| b.powi(k as i32)).sum();
-        let light_samples: usize = self
-            .lights
-            .iter()
-            .map(|l| match l {
-                TraceLight::Single(..) => 1,
-                TraceLight::Area(points, _) => points.len(),
-            })
-            .sum();
+        let light_samples: usize = self.lights.iter().map(|l| l.sources().len()).sum();
         let s = opts.samples.max(1) as f64;
         (self.camera.width * self.camera.height) as f64
             * s
@@ -650,11 +638,25 @@ impl Scene {
         let rows: Vec<(T, RayCounts)> = ys
             .par_iter()
             .map_init(
-                || vec![[0.0; 3]; w],
-                |row, &y| {
+                || (vec![[0.0; 3]; w], vec![rays.ray(0.5, 0.5); w]),
+                |(row, primary), &y| {
                     let mut counts = RayCounts::default();
-                    for (x, p) in row.iter_mut().enumerate() {
-                        *p = self.pixel(&rays, x, y, opts, max_depth, &mut counts);
+                    if opts.samples <= 1 {
+                        rays.row(y, primary);
+                        counts.primary += w as u64;
+                        for (p, r) in row.iter_mut().zip(primary.iter()) {
+                            *p = self.trace(r, 0, max_depth, &mut counts, &mut ());
+                        }
+                    } else {
+                        for (x, p) in row.iter_mut().enumerate() {
+                            *p = self.jittered_pixel(
+                                &rays,
+                                (x, y),
+                                opts.samples,
+                                max_depth,
+                                &mut counts,
+                            );
+                        }
                     }
                     row_done(y);
                     (keep(row), counts)

@@ -392,8 +392,32 @@ impl Checker {
 pub enum TraceLight {
     /// A point, distant or spot source.
     Single(crate::light::Light, [f64; 3]),
-    /// An extended source as its sample points.
-    Area(Vec<PointLight>, [f64; 3]),
+    /// An extended source as its sample points (each a [`crate::light::Light::Point`]).
+    Area(Vec<crate::light::Light>, [f64; 3]),
+}
+
+impl TraceLight {
+    fn area(points: Vec<PointLight>, colour: [f64; 3]) -> Self {
+        TraceLight::Area(
+            points.into_iter().map(crate::light::Light::Point).collect(),
+            colour,
+        )
+    }
+
+    /// The light's sources: itself, or an extended source's sample points.
+    pub fn sources(&self) -> &[crate::light::Light] {
+        match self {
+            TraceLight::Single(light, _) => std::slice::from_ref(light),
+            TraceLight::Area(points, _) => points,
+        }
+    }
+
+    /// The light's colour.
+    pub fn colour(&self) -> [f64; 3] {
+        match self {
+            TraceLight::Single(_, c) | TraceLight::Area(_, c) => *c,
+        }
+    }
 }
 
 /// A scene ready to render.
@@ -904,7 +928,7 @@ impl LightSpec {
                     edge_v: *edge_v,
                 };
                 let area = AreaLight::new(shape, s, *attenuation).map_err(wrap)?;
-                TraceLight::Area(area.point_lights(*samples, k as u64).map_err(wrap)?, c)
+                TraceLight::area(area.point_lights(*samples, k as u64).map_err(wrap)?, c)
             }
             LightSpec::Disc {
                 center,
@@ -921,7 +945,7 @@ impl LightSpec {
                     radius: *radius,
                 };
                 let area = AreaLight::new(shape, s, *attenuation).map_err(wrap)?;
-                TraceLight::Area(area.point_lights(*samples, k as u64).map_err(wrap)?, c)
+                TraceLight::area(area.point_lights(*samples, k as u64).map_err(wrap)?, c)
             }
         })
     }
