@@ -206,9 +206,19 @@ pub fn encode_png_rgb8(width: usize, height: usize, rgb: &[u8]) -> Result<Vec<u8
 /// ```
 #[must_use]
 pub fn encode_ppm_rgb8(width: usize, height: usize, rgb: &[u8]) -> Vec<u8> {
-    let mut out = format!("P6\n{width} {height}\n255\n").into_bytes();
+    let mut out = ppm_header(width, height).into_bytes();
     out.extend_from_slice(rgb);
     out
+}
+
+/// The header of a binary PPM (P6) file of 8-bit RGB pixels: what comes before them.
+///
+/// ```
+/// assert_eq!(luz::image::ppm_header(640, 480), "P6\n640 480\n255\n");
+/// ```
+#[must_use]
+pub fn ppm_header(width: usize, height: usize) -> String {
+    format!("P6\n{width} {height}\n255\n")
 }
 
 /// [`tone_map`] at one exposure, without a power per channel: the 255 thresholds
@@ -298,11 +308,24 @@ impl ToneMap {
     /// ```
     #[must_use]
     pub fn apply_pixels(&self, pixels: &[[f64; 3]]) -> Vec<u8> {
-        let mut out = Vec::with_capacity(3 * pixels.len());
-        for p in pixels {
-            out.extend_from_slice(&[self.apply(p[0]), self.apply(p[1]), self.apply(p[2])]);
-        }
+        let mut out = vec![0; 3 * pixels.len()];
+        self.apply_pixels_into(pixels, &mut out);
         out
+    }
+
+    /// [`ToneMap::apply_pixels`] into `out`, which holds 3 bytes per pixel (extra bytes are
+    /// left as they are).
+    ///
+    /// ```
+    /// use luz::image::ToneMap;
+    /// let mut out = [9; 6];
+    /// ToneMap::new(1.0).apply_pixels_into(&[[0.0, 1.0, 2.0]], &mut out);
+    /// assert_eq!(out, [0, 255, 255, 9, 9, 9]);
+    /// ```
+    pub fn apply_pixels_into(&self, pixels: &[[f64; 3]], out: &mut [u8]) {
+        for (p, o) in pixels.iter().zip(out.chunks_exact_mut(3)) {
+            o.copy_from_slice(&[self.apply(p[0]), self.apply(p[1]), self.apply(p[2])]);
+        }
     }
 }
 

@@ -177,16 +177,28 @@ impl ImageFormat {
         })
     }
 
-    /// 8-bit RGB pixels encoded in this format.
-    pub fn encode_rgb8(self, width: usize, height: usize, rgb: &[u8]) -> Result<Vec<u8>, Failure> {
-        Ok(match self {
-            ImageFormat::Png => luz::image::encode_png_rgb8(width, height, rgb)?,
-            ImageFormat::Ppm => luz::image::encode_ppm_rgb8(width, height, rgb),
-        })
+    /// 8-bit RGB pixels written to `out` in this format, atomically. A PPM is its header and
+    /// then the pixels as they are, so they are not copied into a new buffer first.
+    pub fn write_rgb8(
+        self,
+        out: &OutputFile,
+        width: usize,
+        height: usize,
+        rgb: &[u8],
+    ) -> Result<(), Failure> {
+        match self {
+            ImageFormat::Png => {
+                write_atomically(out, &luz::image::encode_png_rgb8(width, height, rgb)?)
+            }
+            ImageFormat::Ppm => {
+                let header = luz::image::ppm_header(width, height);
+                write_parts_atomically(out, &[header.as_bytes(), rgb])
+            }
+        }
     }
 }
 
-pub use output::{OutputFile, write_atomically};
+pub use output::{OutputFile, write_atomically, write_parts_atomically};
 
 /// The language for messages before the arguments are parsed: `--lang X` (or `--lang=X`)
 /// among them, else the locale variables.

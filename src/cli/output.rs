@@ -175,10 +175,21 @@ fn kind_of_special(_: &std::fs::FileType) -> (&'static str, &'static str) {
 /// name, mode 0644), then renamed over it, so an interrupted or failed write never leaves a
 /// half-written file at the path, nor the temporary file.
 pub fn write_atomically(out: &OutputFile, bytes: &[u8]) -> Result<(), Failure> {
+    write_parts_atomically(out, &[bytes])
+}
+
+/// [`write_atomically`] for a file made of `parts`, one after the other.
+pub fn write_parts_atomically(out: &OutputFile, parts: &[&[u8]]) -> Result<(), Failure> {
+    let write_all = |w: &mut dyn Write| -> std::io::Result<()> {
+        for p in parts {
+            w.write_all(p)?;
+        }
+        w.flush()
+    };
     if out.stdout {
         // A closed pipe ends quietly, as the text output does; any other failure is reported.
         let mut s = std::io::stdout().lock();
-        return match s.write_all(bytes).and_then(|_| s.flush()) {
+        return match write_all(&mut s) {
             Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
                 let why = io_problem(&e);
                 Err(Failure::by(move |l| {
@@ -220,9 +231,7 @@ pub fn write_atomically(out: &OutputFile, bytes: &[u8]) -> Result<(), Failure> {
     if let Ok(mut pending) = PENDING.lock() {
         *pending = Some(tmp.path().to_path_buf());
     }
-    let result = tmp
-        .write_all(bytes)
-        .and_then(|_| tmp.flush())
+    let result = write_all(&mut tmp)
         .map_err(failed)
         .and_then(|_| out.still_writable())
         .and_then(|_| {

@@ -192,7 +192,7 @@ pub fn run(a: &Args) -> Result<String, Failure> {
     let seconds = start.elapsed().as_secs_f64();
     bar.finish_and_clear();
     let (width, height) = (scene.camera.width, scene.camera.height);
-    write_atomically(&output, &image_format.encode_rgb8(width, height, &rgb)?)?;
+    image_format.write_rgb8(&output, width, height, &rgb)?;
     drop(rgb);
     let to_stderr = output.is_stdout();
     if a.stats {

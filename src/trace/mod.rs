@@ -541,10 +541,13 @@ impl Scene {
     ) -> Result<(Image, RayCounts)> {
         let (w, h) = (self.camera.width, self.camera.height);
         let mut image = Image::new(w, h)?;
-        let (rows, total) = self.rows(&self.all_rows(), opts, row_done, |row| row.to_vec());
-        for (y, row) in rows.into_iter().enumerate() {
-            image.pixels_mut()[y * w..(y + 1) * w].copy_from_slice(&row);
-        }
+        let total = self.rows_into(
+            &self.all_rows(),
+            image.pixels_mut(),
+            opts,
+            row_done,
+            |row, out| out.copy_from_slice(row),
+        );
         Ok((image, total))
     }
 
@@ -576,10 +579,11 @@ impl Scene {
     ) -> Result<(Vec<u8>, RayCounts)> {
         Image::check_size(self.camera.width, self.camera.height)?;
         let map = crate::image::ToneMap::new(exposure);
-        let (rows, total) = self.rows(&self.all_rows(), opts, row_done, |row| {
-            map.apply_pixels(row)
+        let mut rgb = vec![0; 3 * self.camera.width * self.camera.height];
+        let total = self.rows_into(&self.all_rows(), &mut rgb, opts, row_done, |row, out| {
+            map.apply_pixels_into(row, out)
         });
-        Ok((rows.concat(), total))
+        Ok((rgb, total))
     }
 
     /// Rows `ys` of [`Scene::render_rgb8`]'s image, traced alone (in parallel): the same bytes
@@ -616,7 +620,12 @@ impl Scene {
             });
         }
         let map = crate::image::ToneMap::new(exposure);
-        Ok(self.rows(ys, opts, &|_| {}, |row| map.apply_pixels(row)).0)
+        let row_len = 3 * self.camera.width;
+        let mut rgb = vec![0; row_len * ys.len()];
+        self.rows_into(ys, &mut rgb, opts, &|_| {}, |row, out| {
+            map.apply_pixels_into(row, out)
+        });
+        Ok(rgb.chunks(row_len).map(<[u8]>::to_vec).collect())
     }
 
     /// Every row of the image, in order.
@@ -624,22 +633,27 @@ impl Scene {
         (0..self.camera.height).collect()
     }
 
-    /// Traces rows `ys` in parallel and turns each into `keep(row)` as soon as it is done.
-    fn rows<T: Send>(
+    /// Traces rows `ys` in parallel into `out`, cut into `ys.len()` equal rows: row i of `out`
+    /// is `keep(traced row ys[i], that row of out)`, written as soon as the row is traced.
+    fn rows_into<T: Send>(
         &self,
         ys: &[usize],
+        out: &mut [T],
         opts: &RenderOptions,
         row_done: &(dyn Fn(usize) + Sync),
-        keep: impl Fn(&[[f64; 3]]) -> T + Sync,
-    ) -> (Vec<T>, RayCounts) {
+        keep: impl Fn(&[[f64; 3]], &mut [T]) + Sync,
+    ) -> RayCounts {
+        if ys.is_empty() {
+            return RayCounts::default();
+        }
         let w = self.camera.width;
         let max_depth = opts.max_depth.unwrap_or(self.max_depth);
         let rays = self.camera.rays();
-        let rows: Vec<(T, RayCounts)> = ys
-            .par_iter()
+        out.par_chunks_mut(out.len() / ys.len())
+            .zip(ys)
             .map_init(
                 || (vec![[0.0; 3]; w], vec![rays.ray(0.5, 0.5); w]),
-                |(row, primary), &y| {
+                |(row, primary), (out, &y)| {
                     let mut counts = RayCounts::default();
                     if opts.samples <= 1 {
                         rays.row(y, primary);
@@ -658,19 +672,14 @@ impl Scene {
                             );
                         }
                     }
+                    keep(row, out);
                     row_done(y);
-                    (keep(row), counts)
+                    counts
                 },
             )
-            .collect();
-        let mut total = RayCounts::default();
-        let kept = rows
-            .into_iter()
-            .map(|(row, counts)| {
-                total.add(&counts);
-                row
+            .reduce(RayCounts::default, |mut a, b| {
+                a.add(&b);
+                a
             })
-            .collect();
-        (kept, total)
     }
 }
