@@ -230,8 +230,10 @@ pub fn ppm_header(width: usize, height: usize) -> String {
 #[derive(Debug, Clone)]
 pub struct ToneMap {
     exposure: f64,
-    /// thresholds[L − 1]: the smallest exposed value shown as level L (L = 1..=255).
-    thresholds: [f64; 255],
+    /// bounds[L]: the smallest exposed value shown as level L (L = 1..=255); bounds[0] = −∞
+    /// and bounds[256] = bounds[257] = +∞, so that every level has both its bounds and the
+    /// lookups need no range checks.
+    bounds: [f64; 258],
     /// buckets[i]: the number of thresholds ≤ the smallest value of bucket i, the values whose
     /// bits shifted right by [`BUCKET_SHIFT`] are [`FIRST_BUCKET`] + i.
     buckets: Vec<u8>,
@@ -257,10 +259,12 @@ impl ToneMap {
     /// ```
     #[must_use]
     pub fn new(exposure: f64) -> Self {
-        let mut thresholds = [0.0; 255];
-        for (i, t) in thresholds.iter_mut().enumerate() {
-            *t = ((i as f64 + 0.5) / 255.0).powf(2.2);
+        let mut bounds = [f64::INFINITY; 258];
+        bounds[0] = f64::NEG_INFINITY;
+        for (level, b) in bounds.iter_mut().enumerate().take(256).skip(1) {
+            *b = ((level as f64 - 0.5) / 255.0).powf(2.2);
         }
+        let thresholds = &bounds[1..256];
         let buckets = (FIRST_BUCKET..=LAST_BUCKET)
             .map(|key| {
                 let lo = f64::from_bits(key << BUCKET_SHIFT);
@@ -269,7 +273,7 @@ impl ToneMap {
             .collect();
         Self {
             exposure,
-            thresholds,
+            bounds,
             buckets,
         }
     }
@@ -287,14 +291,14 @@ impl ToneMap {
         if key < FIRST_BUCKET {
             return 0;
         }
-        // The number of thresholds ≤ v: the bucket's, plus those between its bottom and v.
-        let mut level = usize::from(self.buckets[(key - FIRST_BUCKET) as usize]);
-        while level < 255 && self.thresholds[level] <= v {
-            level += 1;
-        }
+        // The number of thresholds ≤ v: the bucket's, plus the one between its bottom and v if
+        // there is one (a bucket is narrower than the gap between two thresholds), counted
+        // without a branch.
+        let below = usize::from(self.buckets[(key - FIRST_BUCKET) as usize]);
+        let level = below + usize::from(self.bounds[below + 1] <= v);
         // Near a threshold the two roundings may disagree in the last bit: decide exactly.
-        let near = |i: usize| (v - self.thresholds[i]).abs() <= 1e-9 * v;
-        if (level > 0 && near(level - 1)) || (level < 255 && near(level)) {
+        let near = |b: f64| (v - b).abs() <= 1e-9 * v;
+        if near(self.bounds[level]) || near(self.bounds[level + 1]) {
             return tone_map(value, self.exposure);
         }
         level as u8
