@@ -611,3 +611,45 @@ fn a_coarse_smooth_mesh_does_not_shadow_itself_along_the_terminator() {
         "{black} of {lit} pixels lit on the sphere are black on the mesh"
     );
 }
+
+/// The tracer's own rule for the BVH: spheres stay in the flat list (four at a time) up to
+/// `BVH_FROM_SPHERES` − 1 of them, other bounded objects up to `BVH_FROM` − 1, planes apart; and
+/// the image is the same whichever way the objects are found.
+#[test]
+fn the_bvh_is_used_from_the_measured_counts_and_changes_no_pixel() {
+    use luz::trace::scene::{BVH_FROM, BVH_FROM_SPHERES};
+    let with = |spheres: usize, triangles: usize| {
+        let mut objects = vec![
+            json!({ "type": "plane", "point": [0, -2, 0], "normal": [0, 1, 0], "material": "m" }),
+        ];
+        for i in 0..spheres {
+            let x = -3.0 + 6.0 * i as f64 / spheres.max(1) as f64;
+            objects.push(json!({ "type": "sphere", "center": [x, 0, -1.0 - i as f64 % 3.0], "radius": 0.3, "material": "m" }));
+        }
+        for i in 0..triangles {
+            let y = 0.5 * i as f64;
+            objects.push(json!({ "type": "triangle", "a": [-1, y, -4], "b": [1, y, -4], "c": [0, y + 0.4, -4], "material": "m" }));
+        }
+        scene(json!({
+            "camera": { "position": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0], "vfov": 60, "width": 32, "height": 24 },
+            "max_depth": 2,
+            "materials": { "m": { "color": [0.8, 0.6, 0.4], "kd": 0.8, "ks": 0.2, "mirror": 0.3 } },
+            "lights": [ { "type": "point", "position": [2, 4, 3], "intensity": 20 } ],
+            "objects": objects
+        }))
+    };
+    assert!(!with(BVH_FROM_SPHERES - 1, 0).uses_bvh());
+    assert!(with(BVH_FROM_SPHERES, 0).uses_bvh());
+    assert!(!with(BVH_FROM_SPHERES - 1, BVH_FROM - 1).uses_bvh());
+    assert!(with(0, BVH_FROM).uses_bvh());
+    for s in [
+        with(BVH_FROM_SPHERES - 1, BVH_FROM - 1),
+        with(BVH_FROM_SPHERES, BVH_FROM),
+    ] {
+        let flat = s.clone().with_bvh_from(usize::MAX);
+        let tree = s.clone().with_bvh_from(0);
+        assert!(!flat.uses_bvh() && tree.uses_bvh());
+        assert_eq!(render(&flat).to_rgb8(1.0), render(&tree).to_rgb8(1.0));
+        assert_eq!(render(&s).to_rgb8(1.0), render(&tree).to_rgb8(1.0));
+    }
+}

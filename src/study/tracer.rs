@@ -16,7 +16,9 @@ pub const DEPTHS: [usize; 9] = [0, 1, 2, 3, 4, 5, 6, 7, 8];
 /// The area light's shadow samples of the sweep.
 pub const SAMPLES: [usize; 5] = [1, 4, 16, 64, 256];
 /// The object counts of the scale sweep (the flat list up to 10,000).
-pub const COUNTS: [usize; 11] = [2, 4, 8, 16, 32, 64, 128, 1024, 4096, 10_000, 100_000];
+pub const COUNTS: [usize; 14] = [
+    2, 4, 8, 16, 24, 32, 40, 48, 64, 128, 1024, 4096, 10_000, 100_000,
+];
 
 /// N random spheres on a sheet (x, y from −30 to 30, z from −1 to 1), of radius 36/√N so that
 /// they cover about two thirds of it at every N: a ray stops on the sheet or passes a gap, so
@@ -263,7 +265,7 @@ fn scale_finding(t: &Table) -> Texts {
     let ms = |x: Option<(f64, f64)>| x.map_or(f64::NAN, |v| v.0 * 1e3);
     let ratio = |name: &str, a: f64, b: f64| ms(at(name, b)) / ms(at(name, a));
     let cross = crossover.map_or("—".into(), |c| c.to_string());
-    let from = crate::trace::scene::BVH_FROM;
+    let from = crate::trace::scene::BVH_FROM_SPHERES;
     let v = [
         ms(at("objects_bvh", 1024.0)),
         ms(at("objects_flat", 1024.0)),
@@ -292,10 +294,10 @@ fn scale_finding(t: &Table) -> Texts {
         ] = v.map(n);
         match l {
             Lang::En => format!(
-                "BVH: faster than the flat list from {cross} objects on (the tracer uses it from {from}); 1024 spheres {bvh1k} ms per frame against {flat1k} ms flat, 10,000 {bvh10k} ms against {flat10k} ms; from 128 to 10,000 objects the BVH's time grows ×{bvh_growth} (log₂ N grows ×1.9) and the list's ×{flat_growth}; from 10,000 to 100,000 ×{bvh_big} (log₂ N ×1.25: the larger tree misses the caches); the images are the same bit for bit where both were rendered ({same} counts)"
+                "BVH: faster than the flat list from {cross} objects on (the tracer uses it from {from} spheres); 1024 spheres {bvh1k} ms per frame against {flat1k} ms flat, 10,000 {bvh10k} ms against {flat10k} ms; from 128 to 10,000 objects the BVH's time grows ×{bvh_growth} (log₂ N grows ×1.9) and the list's ×{flat_growth}; from 10,000 to 100,000 ×{bvh_big} (log₂ N ×1.25: the larger tree misses the caches); the images are the same bit for bit where both were rendered ({same} counts)"
             ),
             Lang::Pt => format!(
-                "BVH: mais rápida que a lista simples a partir de {cross} objetos (o traçador a usa a partir de {from}); 1024 esferas {bvh1k} ms por quadro contra {flat1k} ms na lista, 10 000 {bvh10k} ms contra {flat10k} ms; de 128 a 10 000 objetos o tempo da BVH cresce ×{bvh_growth} (log₂ N cresce ×1,9) e o da lista ×{flat_growth}; de 10 000 a 100 000 ×{bvh_big} (log₂ N ×1,25: a árvore maior não cabe nos caches); as imagens são idênticas bit a bit onde as duas foram feitas ({same} contagens)"
+                "BVH: mais rápida que a lista simples a partir de {cross} objetos (o traçador a usa a partir de {from} esferas); 1024 esferas {bvh1k} ms por quadro contra {flat1k} ms na lista, 10 000 {bvh10k} ms contra {flat10k} ms; de 128 a 10 000 objetos o tempo da BVH cresce ×{bvh_growth} (log₂ N cresce ×1,9) e o da lista ×{flat_growth}; de 10 000 a 100 000 ×{bvh_big} (log₂ N ×1,25: a árvore maior não cabe nos caches); as imagens são idênticas bit a bit onde as duas foram feitas ({same} contagens)"
             ),
         }
     })

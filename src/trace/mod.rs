@@ -23,8 +23,9 @@
 //! pixel's index), so the image does not depend on how rows are shared among threads.
 //!
 //! Rays find objects through [`scene::Scene`]'s index: the unbounded surfaces (planes,
-//! unclipped quadrics) are tested by every ray, the bounded ones in a flat list up to
-//! [`scene::BVH_FROM`] − 1 of them and through a BVH ([`crate::intersect::bvh`]) from there.
+//! unclipped quadrics) are tested by every ray, the bounded ones in a flat list (spheres four
+//! at a time) and through a BVH ([`crate::intersect::bvh`]) from [`scene::BVH_FROM_SPHERES`]
+//! spheres or [`scene::BVH_FROM`] other bounded objects on.
 //! Each test is the surface's t-only [`Surface::basic_intersect`]; the hit record is built
 //! once, for the nearest ([`Surface::interaction`]).
 

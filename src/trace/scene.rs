@@ -443,7 +443,7 @@ pub struct Scene {
 
 /// The objects a ray must test: the unbounded ones (planes, unclipped quadrics) always, the
 /// bounded ones through a BVH when there are enough of them for it to pay
-/// ([`BVH_FROM`]), else in a flat list.
+/// ([`BVH_FROM_SPHERES`], [`BVH_FROM`]), else in a flat list.
 #[derive(Debug, Clone)]
 pub(crate) struct ObjectIndex {
     /// Objects with no finite box, tested by every ray.
@@ -459,16 +459,26 @@ pub(crate) struct ObjectIndex {
     pub(crate) sphere_objects: Vec<usize>,
 }
 
-/// The number of bounded objects from which the BVH is used. Measured in instructions
-/// (callgrind, one thread): for random spheres spread out (160 × 120, depth 2) the BVH is
-/// cheaper from 2 objects on (11.2 M against 12.4 M at 2, 17.2 M against 40.6 M at 16); for
-/// `four-spheres.json`, four large spheres filling the view, it costs 3.5 % more than the flat
-/// list (161.6 M against 156.1 M at 256 × 192). So the flat list stays up to 4 bounded objects.
+/// The number of bounded objects other than spheres (triangles, tori, clipped quadrics, each
+/// tested on its own in the flat list) from which the BVH is used. Measured in instructions
+/// (callgrind, one thread), before spheres had their own list: for random spheres spread out
+/// (160 × 120, depth 2) tested one by one the BVH is cheaper from 2 objects on (11.2 M against
+/// 12.4 M at 2, 17.2 M against 40.6 M at 16); for `four-spheres.json`, four large spheres
+/// filling the view, it cost 3.5 % more than the list. So the list stays up to 4 of them.
 pub const BVH_FROM: usize = 5;
 
+/// The number of bounded spheres from which the BVH is used. The flat list tests spheres four
+/// at a time ([`SphereList`]), and `luz study tracer`'s scale sweep (random spheres on a sheet,
+/// 128 × 96, depth 2, medians of timed frames, three runs) finds it faster than the BVH up to
+/// 32 spheres (0.97 ms against 1.01–1.14 ms per frame), level at 40 and 48, and slower from 64
+/// (1.68–1.71 ms against 1.32–1.33 ms).
+pub const BVH_FROM_SPHERES: usize = 40;
+
 impl ObjectIndex {
-    /// The index of `objects`: a BVH when at least `bvh_from` of them are bounded.
-    pub(crate) fn new(objects: &[Object], bvh_from: usize) -> Self {
+    /// The index of `objects`: a BVH when at least `bvh_from` of them are bounded, or with
+    /// `None` the tracer's own rule: at least [`BVH_FROM_SPHERES`] bounded spheres or
+    /// [`BVH_FROM`] other bounded objects.
+    pub(crate) fn new(objects: &[Object], bvh_from: Option<usize>) -> Self {
         let mut unbounded = Vec::new();
         let mut bounded = Vec::new();
         let mut boxes = Vec::new();
@@ -481,7 +491,15 @@ impl ObjectIndex {
                 None => unbounded.push(k),
             }
         }
-        let bvh = (bounded.len() >= bvh_from).then(|| Bvh::build(&boxes));
+        let sphere_count = bounded
+            .iter()
+            .filter(|&&k| matches!(objects[k].surface, Surface::Sphere(_)))
+            .count();
+        let wanted = match bvh_from {
+            Some(n) => bounded.len() >= n,
+            None => sphere_count >= BVH_FROM_SPHERES || bounded.len() - sphere_count >= BVH_FROM,
+        };
+        let bvh = wanted.then(|| Bvh::build(&boxes));
         let mut spheres = SphereList::default();
         let mut sphere_objects = Vec::new();
         if bvh.is_none() {
@@ -505,11 +523,11 @@ impl ObjectIndex {
 }
 
 impl Scene {
-    /// The same scene with a BVH from `bvh_from` bounded objects on (`usize::MAX`: never), for
-    /// measuring where the hierarchy pays.
+    /// The same scene with a BVH from `bvh_from` bounded objects on, of any kind (0: always,
+    /// `usize::MAX`: never), for measuring where the hierarchy pays.
     #[must_use]
     pub fn with_bvh_from(mut self, bvh_from: usize) -> Self {
-        self.index = ObjectIndex::new(&self.objects, bvh_from);
+        self.index = ObjectIndex::new(&self.objects, Some(bvh_from));
         self
     }
 
@@ -782,7 +800,7 @@ impl SceneSpec {
             max_depth: self.max_depth,
             materials,
             lights,
-            index: ObjectIndex::new(&objects, BVH_FROM),
+            index: ObjectIndex::new(&objects, None),
             objects,
         })
     }
