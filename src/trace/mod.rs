@@ -653,6 +653,7 @@ impl Scene {
         out.par_chunks_mut(out.len() / ys.len())
             .zip(ys)
             .map_init(
+                // Per thread: a linear row, and a row of camera rays (overwritten by `row`).
                 || (vec![[0.0; 3]; w], vec![rays.ray(0.5, 0.5); w]),
                 |(row, primary), (out, &y)| {
                     let mut counts = RayCounts::default();

@@ -404,7 +404,24 @@ impl TraceLight {
         )
     }
 
-    /// The light's sources: itself, or an extended source's sample points.
+    /// The light's sources: itself, or an extended source's sample points (point sources).
+    ///
+    /// ```
+    /// use luz::trace::scene::SceneSpec;
+    /// let spec = SceneSpec::from_json(r#"{ "camera": { "position": [0,0,5], "look_at": [0,0,0],
+    ///   "up": [0,1,0], "vfov": 45, "width": 4, "height": 4 },
+    ///   "materials": { "m": { "color": 1.0, "kd": 1.0 } },
+    ///   "lights": [ { "type": "point", "position": [0,3,0], "intensity": [1, 0.5, 0.25] },
+    ///     { "type": "rect", "corner": [0,4,0], "edge_u": [1,0,0], "edge_v": [0,0,1],
+    ///       "intensity": 2, "samples": 4 } ],
+    ///   "objects": [] }"#)?;
+    /// let scene = spec.build()?;
+    /// assert_eq!(scene.lights[0].sources().len(), 1);
+    /// assert_eq!(scene.lights[1].sources().len(), 4); // its 4 sample points
+    /// assert_eq!(scene.lights[0].colour(), [1.0, 0.5, 0.25]);
+    /// # Ok::<(), luz::Error>(())
+    /// ```
+    #[must_use]
     pub fn sources(&self) -> &[crate::light::Light] {
         match self {
             TraceLight::Single(light, _) => std::slice::from_ref(light),
@@ -412,7 +429,8 @@ impl TraceLight {
         }
     }
 
-    /// The light's colour.
+    /// The light's colour: each channel's intensity over the source's (see [`TraceLight::sources`]).
+    #[must_use]
     pub fn colour(&self) -> [f64; 3] {
         match self {
             TraceLight::Single(_, c) | TraceLight::Area(_, c) => *c,
