@@ -346,3 +346,16 @@ pub fn quad_normal(q: &[DVec3; 4]) -> Result<DVec3> {
             what: "the quadrilateral has zero area",
         })
 }
+
+/// The centre of a quadrilateral, the mean of its corners: (q₀ + q₁ + q₂ + q₃)/4.
+///
+/// ```
+/// use luz::radiosity::form_factor::quad_centre;
+/// use glam::DVec3;
+/// let q = [DVec3::ZERO, DVec3::X, DVec3::new(1.0, 1.0, 0.0), DVec3::Y];
+/// assert_eq!(quad_centre(&q), DVec3::new(0.5, 0.5, 0.0));
+/// ```
+#[must_use]
+pub fn quad_centre(q: &[DVec3; 4]) -> DVec3 {
+    q.iter().copied().sum::<DVec3>() / 4.0
+}

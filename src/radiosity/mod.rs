@@ -369,7 +369,7 @@ impl RoomSpec {
                         * (corners[2] - corners[0])
                             .cross(corners[3] - corners[1])
                             .length();
-                    let center = corners.iter().copied().sum::<DVec3>() / 4.0;
+                    let center = form_factor::quad_centre(&corners);
                     patches.push(Patch {
                         quad: qi,
                         corners,

@@ -15,7 +15,7 @@
 //! Only a quad with part of the room behind its plane can hide anything: in a convex room there
 //! is none, and the exact form factors are the contour integral's, unchanged.
 
-use super::form_factor::{self, clip_above, quad_normal, quad_rule};
+use super::form_factor::{self, clip_above, quad_centre, quad_normal, quad_rule};
 use crate::error::Result;
 use crate::intersect::{Ray, triangle::watertight};
 use glam::DVec3;
@@ -212,7 +212,7 @@ impl Occluders {
         // the patch, all of it is in the room.
         let above = self.above(corners, n, own);
         if self.occluders.is_empty() || above.iter().all(|&j| self.faces[j].1.dot(n) <= 0.0) {
-            return (1.0, Some(corners.iter().copied().sum::<DVec3>() / 4.0));
+            return (1.0, Some(quad_centre(corners)));
         }
         let k = k.max(1);
         let (mut total, mut kept, mut mean) = (0.0, 0.0, DVec3::ZERO);
@@ -319,7 +319,7 @@ impl Occluders {
         if sp.abs() <= self.tolerance {
             return None;
         }
-        let centre = (o.corners[0] + o.corners[1] + o.corners[2] + o.corners[3]) / 4.0;
+        let centre = quad_centre(&o.corners);
         let mut planes = [(o.corners[0], -o.normal * sp.signum()); 5];
         for e in 0..4 {
             planes[e + 1] = (p, toward(p, (o.corners[e], o.corners[(e + 1) % 4]), centre));
@@ -414,7 +414,7 @@ fn toward(p: DVec3, (a, b): (DVec3, DVec3), centre: DVec3) -> DVec3 {
 /// [`Occluders::may_hide`] tests.
 fn pyramid(p: DVec3, n: DVec3, (to, nj): (&[DVec3; 4], DVec3)) -> [(DVec3, DVec3); 6] {
     let toward_p = if nj.dot(p - to[0]) > 0.0 { nj } else { -nj };
-    let centre = (to[0] + to[1] + to[2] + to[3]) / 4.0;
+    let centre = quad_centre(to);
     let edge = |e: usize| (p, toward(p, (to[e], to[(e + 1) % 4]), centre));
     [
         (p, n),
